@@ -1,6 +1,7 @@
 """Supervisor benchmark: cycle time, overhead, demo wall time, preshaping, API latency.
 
     .venv/bin/python bench/supervisor_bench.py [--seed N] [--json]
+    .venv/bin/python bench/supervisor_bench.py --loaded-only [--window S] [--json]
 
 Two runs of the shaft-gear-pin job in the emulated cell (plain scenario), through the API as
 `flexcell demo` does:
@@ -17,6 +18,14 @@ Two runs of the shaft-gear-pin job in the emulated cell (plain scenario), throug
    (receive time minus the event's commit time, same host clock) p99. The load clients run
    in their own process, as real clients would, so their own work is not counted against
    the service; the emulated cell runs in its child process as in `flexcell demo`.
+
+`--loaded-only` runs only the loaded part; `--window S` ends the loaded measurement after S
+wall seconds of load even if the job has not ended (it is aborted then): the latencies only
+need the job running. `--ticks R` also publishes R synthetic `bench_tick` events per second
+to the job through the service's bus while loaded (as a busy job would: each one also
+changes the job detail the poller reads), so the websocket figure rests on enough events
+even when the job is held. `--loop-watch` reports where the service's event loop was stuck
+(sampled stacks while a loop tick was overdue), the usual cause of tail latency.
 """
 
 from __future__ import annotations
@@ -30,7 +39,9 @@ import multiprocessing.connection
 import statistics
 import sys
 import tempfile
+import threading
 import time
+from collections import Counter
 from collections.abc import Awaitable, Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,6 +56,7 @@ from cell.demo import ScriptedOperator, follow_job
 from cell.logging import configure_logging
 from cell.serve import build_cell_service, build_devices, embedded_sim, serve_http
 from cell.settings import ApiToken, fresh_token, load_settings
+from cell.store.bus import EventBus
 from cell.supervisor.devices import CellDevices
 from cell.supervisor.ports import Detection, PartFinder, PlacementCheck, View
 from plans.model import Operation, Part
@@ -129,6 +141,72 @@ class _TimedFinder:
         return check
 
 
+PROJECT_DIRS = ("/cell/", "/sim/", "/drivers/", "/plans/")
+
+
+class LoopWatch:
+    """Samples the loop thread's stack whenever the loop has not ticked for `late_s`.
+
+    A tick task stamps the time every `tick_s`; a thread checks the stamp every `tick_s` and,
+    when it is overdue, records the innermost project frame and the innermost frame: each
+    sample stands for about `tick_s` of the loop doing that instead of serving clients.
+    """
+
+    def __init__(self, late_s: float = 0.02, tick_s: float = 0.005) -> None:
+        self.late_s = late_s
+        self.tick_s = tick_s
+        self.sites: Counter[str] = Counter()
+        self.max_lag_s = 0.0
+        self._beat = time.perf_counter()
+        self._stop = threading.Event()
+        self._thread_id = threading.get_ident()
+        self._task: asyncio.Task[None] | None = None
+        self._sampler = threading.Thread(target=self._sample, name="loop-watch", daemon=True)
+
+    def start(self) -> None:
+        self._task = asyncio.create_task(self._tick())
+        self._sampler.start()
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._sampler.join()
+        if self._task is not None:
+            self._task.cancel()
+
+    async def _tick(self) -> None:
+        while True:
+            self._beat = time.perf_counter()
+            await asyncio.sleep(self.tick_s)
+
+    def _sample(self) -> None:
+        while not self._stop.wait(self.tick_s):
+            lag = time.perf_counter() - self._beat
+            if lag < self.late_s:
+                continue
+            self.max_lag_s = max(self.max_lag_s, lag)
+            frame = sys._current_frames().get(self._thread_id)
+            if frame is None:
+                continue
+            inner = f"{Path(frame.f_code.co_filename).name}:{frame.f_lineno} {frame.f_code.co_name}"
+            own = None
+            while frame is not None and own is None:
+                if any(d in frame.f_code.co_filename for d in PROJECT_DIRS):
+                    own = f"{frame.f_code.co_filename.split('/work/main/')[-1]}:{frame.f_lineno}"
+                    own += f" {frame.f_code.co_name}"
+                frame = frame.f_back
+            self.sites[f"{own or '-'} <- {inner}"] += 1
+
+    def report(self, top: int = 8) -> dict[str, Any]:
+        return {
+            "stalled_s": round(sum(self.sites.values()) * self.tick_s, 2),
+            "max_lag_ms": round(self.max_lag_s * 1000.0, 1),
+            "sites": [
+                {"stalled_s": round(n * self.tick_s, 2), "where": site}
+                for site, n in self.sites.most_common(top)
+            ],
+        }
+
+
 def percentile(values: list[float], q: float) -> float:
     if not values:
         return float("nan")
@@ -162,16 +240,28 @@ async def rest_load(
     return latencies
 
 
-async def ws_listener(url: str, stop: asyncio.Event, latencies: list[float]) -> None:
-    async with websockets.connect(url, max_size=None) as ws:
-        while not stop.is_set():
-            try:
-                raw = await asyncio.wait_for(ws.recv(), 0.5)
-            except TimeoutError:
-                continue
-            message = json.loads(raw)
-            if message["seq"] is not None and message["type"] != "snapshot":
-                latencies.append((time.time() - message["ts"]) * 1000.0)
+async def ws_listener(url: str, stop: asyncio.Event, latencies: list[float]) -> int:
+    """Follow the stream as a client does; the number of times the service cut it off."""
+    last_seq: int | None = None
+    cutoffs = 0
+    while not stop.is_set():
+        resume = url if last_seq is None else f"{url}&last_seq={last_seq}"
+        try:
+            async with websockets.connect(resume, max_size=None) as ws:
+                while not stop.is_set():
+                    try:
+                        raw = await asyncio.wait_for(ws.recv(), 0.5)
+                    except TimeoutError:
+                        continue
+                    message = json.loads(raw)
+                    if message["seq"] is None:
+                        continue
+                    last_seq = message["seq"]
+                    if message["type"] != "snapshot":
+                        latencies.append((time.time() - message["ts"]) * 1000.0)
+        except websockets.ConnectionClosed:
+            cutoffs += 1  # e.g. 1013 too slow: reconnect and catch up from last_seq
+    return cutoffs
 
 
 @dataclass(frozen=True)
@@ -192,7 +282,7 @@ def load_process(conn: multiprocessing.connection.Connection, spec: LoadSpec) ->
 
 async def _load(
     conn: multiprocessing.connection.Connection, spec: LoadSpec
-) -> tuple[list[float], list[float]]:
+) -> tuple[list[float], list[float], int]:
     stop = asyncio.Event()
     headers = {"Authorization": f"Bearer {spec.token}"}
     ws_latencies: list[float] = []
@@ -205,11 +295,51 @@ async def _load(
         conn.send("ready")
         await asyncio.to_thread(conn.recv)
         stop.set()
-        await asyncio.gather(*listeners)
-        return await rest, ws_latencies
+        cutoffs = sum(await asyncio.gather(*listeners))
+        return await rest, ws_latencies, cutoffs
 
 
-async def run(seed: int, loaded: bool, console: Console) -> dict[str, Any]:
+async def _follow(
+    client: httpx.AsyncClient,
+    ws_url: str,
+    job_id: str,
+    operator: ScriptedOperator,
+    console: Console,
+    window: float | None,
+) -> str:
+    """The job's final state, or its state when the measurement window closed (then aborted)."""
+    with Progress(console=console, transient=True) as progress:
+        follow = follow_job(client, ws_url, job_id, operator, progress, [])
+        if window is None:
+            return await follow
+        try:
+            return await asyncio.wait_for(follow, window)
+        except TimeoutError:
+            job = (await client.get(f"/api/v1/jobs/{job_id}")).json()
+            await client.post(f"/api/v1/jobs/{job_id}/commands", json={"command": "abort"})
+            return f"{job['state']} (window ended)"
+
+
+async def tick(bus: EventBus, job_id: str, rate: float) -> None:
+    """Publish `rate` events per second to the job until cancelled."""
+    interval = 1.0 / rate
+    next_at = time.perf_counter()
+    n = 0
+    while True:
+        await bus.publish(job_id, "bench_tick", {"n": n})
+        n += 1
+        next_at += interval
+        await asyncio.sleep(max(0.0, next_at - time.perf_counter()))
+
+
+async def run(
+    seed: int,
+    loaded: bool,
+    console: Console,
+    window: float | None = None,
+    loop_watch: bool = False,
+    ticks: float = 0.0,
+) -> dict[str, Any]:
     token = fresh_token()
     data_dir = Path(tempfile.mkdtemp(prefix="flexcell-bench-"))
     settings = load_settings(data_dir=data_dir, sim={"seed": seed, "scenario": "plain"})
@@ -251,11 +381,23 @@ async def run(seed: int, loaded: bool, console: Console) -> dict[str, Any]:
             stack.callback(end_load, load[0])
             await asyncio.to_thread(load[1].recv)  # the clients are connected and polling
         sim_start = sim.now
-        with Progress(console=console, transient=True) as progress:
-            state = await follow_job(client, ws_url, job_id, ScriptedOperator(sim), progress, [])
+        watch = LoopWatch() if loop_watch else None
+        if watch is not None:
+            watch.start()
+            stack.callback(watch.stop)
+        ticker = (
+            asyncio.create_task(tick(service.services.bus, job_id, ticks))
+            if loaded and ticks > 0
+            else None
+        )
+        try:
+            state = await _follow(client, ws_url, job_id, ScriptedOperator(sim), console, window)
+        finally:
+            if ticker is not None:
+                ticker.cancel()
         cycle = sim.now - sim_start
         if loaded:
-            rest, ws_latencies = await stop_load(*load)
+            rest, ws_latencies, cutoffs = await stop_load(*load)
         job = (await client.get(f"/api/v1/jobs/{job_id}")).json()
         truth_ok = (await sim.assembly_report()).ok
     wall = time.perf_counter() - wall_start
@@ -285,6 +427,10 @@ async def run(seed: int, loaded: bool, console: Console) -> dict[str, Any]:
         out["rest_p99_ms"] = round(percentile(rest, 0.99), 2)
         out["ws_messages"] = len(ws_latencies)
         out["ws_p99_ms"] = round(percentile(ws_latencies, 0.99), 2)
+        out["ws_cutoffs"] = cutoffs
+        out["ticks_per_s"] = ticks
+    if watch is not None:
+        out["loop_watch"] = watch.report()
     return out
 
 
@@ -308,11 +454,11 @@ def end_load(process: multiprocessing.process.BaseProcess) -> None:
 
 async def stop_load(
     process: multiprocessing.process.BaseProcess, conn: multiprocessing.connection.Connection
-) -> tuple[list[float], list[float]]:
+) -> tuple[list[float], list[float], int]:
     conn.send("stop")
-    rest, ws = await asyncio.to_thread(conn.recv)
+    rest, ws, cutoffs = await asyncio.to_thread(conn.recv)
     await asyncio.to_thread(process.join)
-    return list(rest), list(ws)
+    return list(rest), list(ws), int(cutoffs)
 
 
 def table(quiet: dict[str, Any], loaded: dict[str, Any]) -> str:
@@ -341,15 +487,67 @@ def table(quiet: dict[str, Any], loaded: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def loaded_table(loaded: dict[str, Any]) -> str:
+    rows = [
+        ("job state", f"{loaded['state']}", ""),
+        ("REST requests / p50 (ms)", f"{loaded['rest_requests']} / {loaded['rest_p50_ms']}", ""),
+        ("REST p99 at 200 req/s (ms)", f"{loaded['rest_p99_ms']}", "<= 25"),
+        ("websocket messages / cut off", f"{loaded['ws_messages']} / {loaded['ws_cutoffs']}", ""),
+        ("websocket p99, 50 clients (ms)", f"{loaded['ws_p99_ms']}", "<= 50"),
+    ]
+    width = max(len(r[0]) for r in rows)
+    lines = [f"{'measure':<{width}}  {'value':<40} target"]
+    lines += [f"{a:<{width}}  {b:<40} {c}" for a, b, c in rows]
+    return "\n".join(lines)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=3)
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--loaded-only", action="store_true", help="only the loaded run")
+    parser.add_argument(
+        "--ticks",
+        type=float,
+        default=0.0,
+        help="synthetic job events per second while loaded (default 0: the job's own only)",
+    )
+    parser.add_argument(
+        "--loop-watch", action="store_true", help="report where the service's loop stalled"
+    )
+    parser.add_argument(
+        "--window",
+        type=float,
+        default=None,
+        help="end the loaded run after this many wall seconds (default: when the job ends)",
+    )
     args = parser.parse_args()
+    if args.window is not None and args.window <= 0:
+        parser.error(f"--window must be positive, got {args.window}")
+    if args.ticks < 0:
+        parser.error(f"--ticks must not be negative, got {args.ticks}")
     configure_logging("warning")
     console = Console(stderr=True)
+    if args.loaded_only:
+        loaded = asyncio.run(
+            run(
+                args.seed,
+                True,
+                console,
+                window=args.window,
+                loop_watch=args.loop_watch,
+                ticks=args.ticks,
+            )
+        )
+        if args.json:
+            sys.stdout.write(json.dumps({"loaded": loaded, "targets": TARGETS}) + "\n")
+        else:
+            print(loaded_table(loaded))
+            if "loop_watch" in loaded:
+                print(json.dumps(loaded["loop_watch"], indent=2))
+        return
     quiet = asyncio.run(run(args.seed, loaded=False, console=console))
-    loaded = asyncio.run(run(args.seed, loaded=True, console=console))
+    loaded = asyncio.run(run(args.seed, True, console, window=args.window, ticks=args.ticks))
     if args.json:
         sys.stdout.write(json.dumps({"quiet": quiet, "loaded": loaded, "targets": TARGETS}) + "\n")
     else:

@@ -6,12 +6,16 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from typing import Any
 
-from fastapi import FastAPI, HTTPException, Request
+from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException
 
-from cell.api.routes import cell, commands, health, jobs, plans, ws
+from cell.api.auth import AuthLimiter, redact_server_logs
+from cell.api.limits import BodyLimitMiddleware
+from cell.api.models import ErrorOut
+from cell.api.routes import admin, cell, commands, health, jobs, live, plans, session, ws
 from cell.api.services import Services
 from cell.console.web import mount_console
 from cell.jobs.states import CommandRefused, UnknownCommand
@@ -21,6 +25,19 @@ from cell.supervisor.errors import CellBusy
 from plans.errors import PlanError
 
 PREFIX = "/api/v1"
+
+_ERROR = {"model": ErrorOut}
+ERRORS: dict[int | str, dict[str, Any]] = {
+    400: {**_ERROR, "description": "The request cannot be read or names an unknown command"},
+    401: {**_ERROR, "description": "No token, or not a valid one"},
+    403: {**_ERROR, "description": "The token's role is too low"},
+    404: {**_ERROR, "description": "No such job, plan, prompt or frame"},
+    413: {**_ERROR, "description": "The request body is over api.max_body_bytes"},
+    422: {**_ERROR, "description": "The request is not valid (`problems` lists why)"},
+    429: {**_ERROR, "description": "Too many invalid tokens from this address (Retry-After)"},
+}
+"""The error answers any API route may give, in the OpenAPI (bodies are `{error, detail}`)."""
+_HTTP_ERRORS = {400: "bad_request", 404: "not_found", 405: "method_not_allowed"}
 
 
 def _error(status: int, error: str, detail: str, **extra: Any) -> JSONResponse:
@@ -45,6 +62,10 @@ def create_app(services: Services) -> FastAPI:
         lifespan=lifespan,
     )
     app.state.services = services
+    app.state.auth_limiter = AuthLimiter.of(services.settings.api)
+    redact_server_logs()
+    services.tokens.follow(services.settings.api)
+    app.add_middleware(BodyLimitMiddleware, limit=services.settings.api.max_body_bytes)
     if services.settings.api.cors_origins:
         app.add_middleware(
             CORSMiddleware,
@@ -52,13 +73,16 @@ def create_app(services: Services) -> FastAPI:
             allow_methods=["GET", "POST"],
             allow_headers=["Authorization", "Content-Type"],
         )
-    for module in (plans, jobs, commands, cell, health, ws):
-        app.include_router(module.router, prefix=PREFIX)
+    for module in (plans, jobs, commands, cell, health, admin, ws, live, session):
+        app.include_router(module.router, prefix=PREFIX, responses=ERRORS)
 
+    # Starlette's HTTPException (FastAPI's derives from it): also the router's 404/405.
     @app.exception_handler(HTTPException)
     async def http_error(_: Request, exc: HTTPException) -> JSONResponse:
         body = (
-            exc.detail if isinstance(exc.detail, dict) else {"error": "http", "detail": exc.detail}
+            exc.detail
+            if isinstance(exc.detail, dict)
+            else {"error": _HTTP_ERRORS.get(exc.status_code, "http"), "detail": exc.detail}
         )
         return JSONResponse(body, status_code=exc.status_code, headers=exc.headers)
 
@@ -107,6 +131,11 @@ def create_app(services: Services) -> FastAPI:
     @app.exception_handler(LookupError)
     async def lookup_error(_: Request, exc: LookupError) -> JSONResponse:
         return _error(404, "not_found", str(exc))
+
+    # A query number beyond the store's 64-bit integers (a route's bounds should stop it first).
+    @app.exception_handler(OverflowError)
+    async def overflow(_: Request, exc: OverflowError) -> JSONResponse:
+        return _error(400, "bad_request", f"a number in the request is out of range: {exc}")
 
     @app.exception_handler(ValueError)
     async def value_error(_: Request, exc: ValueError) -> JSONResponse:

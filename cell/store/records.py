@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 from cell.store.models import ActionRow, EventRow, JobRow, PromptRow, StepRow
@@ -98,6 +100,11 @@ class EventRecord:
             data.setdefault("job_id", self.job_id)
             data.setdefault("job_seq", self.job_seq)
         return {"type": self.type, "seq": self.seq, "ts": self.ts, "data": data}
+
+    @cached_property
+    def wire(self) -> str:
+        """`message()` as compact JSON, encoded once however many clients it goes to."""
+        return json.dumps(self.message(), separators=(",", ":"))
 
     @classmethod
     def of(cls, row: EventRow) -> EventRecord:

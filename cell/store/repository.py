@@ -2,6 +2,12 @@
 
 Every method is one transaction. An event and the job change it reports are written in the
 same transaction, so the store never holds a state change without its event or the reverse.
+
+Every committed write that touches a job bumps that job's revision (and the revision of the
+job list) after the commit, so a view built from the store at revision r is stale exactly
+when the revision moved past r. Revisions live in memory and start at 0 with each process;
+`epoch` tells two processes' revisions apart. This holds because this process is the only
+writer, which `cell.store.store.Store` already assumes (one writing thread).
 """
 
 from __future__ import annotations
@@ -11,7 +17,7 @@ import uuid
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import Any, Final
 
 from sqlalchemy import Engine, create_engine, event, func, select
 from sqlalchemy.engine import make_url
@@ -33,6 +39,12 @@ JOB_FIELDS = frozenset(
         "options",
     }
 )
+
+
+ALL_JOBS: Final = ""
+"""The revision key of the job list: bumped with every job's revision."""
+
+_TOUCHED = "flexcell_touched_jobs"
 
 
 class NotFound(LookupError):
@@ -64,15 +76,33 @@ class Repository:
         self._engine = engine
         self._sessions = sessionmaker(engine, expire_on_commit=False)
         self._clock = clock
+        self._revisions: dict[str, int] = {}
+        self.epoch = uuid.uuid4().hex[:12]
         Base.metadata.create_all(engine)
 
     def dispose(self) -> None:
         self._engine.dispose()
 
+    def revision(self, job_id: str) -> int:
+        """How many committed writes touched the job (ALL_JOBS: any job) in this process.
+
+        Read from any thread: one dict lookup, bumped only after the commit it counts.
+        """
+        return self._revisions.get(job_id, 0)
+
     @contextmanager
     def _tx(self) -> Iterator[Session]:
         with self._sessions.begin() as session:
             yield session
+        touched: set[str] | None = session.info.pop(_TOUCHED, None)
+        for job_id in touched or ():
+            self._revisions[job_id] = self._revisions.get(job_id, 0) + 1
+        if touched:
+            self._revisions[ALL_JOBS] = self._revisions.get(ALL_JOBS, 0) + 1
+
+    @staticmethod
+    def _touch(session: Session, job_id: str) -> None:
+        session.info.setdefault(_TOUCHED, set()).add(job_id)
 
     # jobs
 
@@ -97,6 +127,7 @@ class Repository:
         )
         with self._tx() as session:
             session.add(row)
+            self._touch(session, row.id)
         return JobRecord.of(row)
 
     def get_job(self, job_id: str) -> JobRecord:
@@ -129,6 +160,7 @@ class Repository:
         with self._tx() as session:
             row = self._job_row(session, job_id)
             self._apply(row, fields)
+            self._touch(session, job_id)
             return JobRecord.of(row)
 
     # events
@@ -146,6 +178,7 @@ class Repository:
             job_seq: int | None = None
             if job_id is not None:
                 job = self._job_row(session, job_id, lock=True)
+                self._touch(session, job_id)
                 job.last_job_seq += 1
                 job_seq = job.last_job_seq
                 if job_updates:
@@ -197,6 +230,7 @@ class Repository:
     ) -> StepRecord:
         with self._tx() as session:
             self._job_row(session, job_id)
+            self._touch(session, job_id)
             row = StepRow(
                 job_id=job_id,
                 index=index,
@@ -219,6 +253,7 @@ class Repository:
             row = session.get(StepRow, step_id)
             if row is None:
                 raise NotFound(f"no step {step_id}")
+            self._touch(session, row.job_id)
             row.status = status
             row.outputs = outputs
             row.error = error
@@ -254,6 +289,8 @@ class Repository:
         )
         with self._tx() as session:
             session.add(row)
+            if job_id is not None:
+                self._touch(session, job_id)
             session.flush()
             return ActionRecord.of(row)
 
@@ -280,6 +317,7 @@ class Repository:
         )
         with self._tx() as session:
             self._job_row(session, job_id)
+            self._touch(session, job_id)
             session.add(row)
         return PromptRecord.of(row)
 
@@ -294,6 +332,7 @@ class Repository:
                 raise ValueError(
                     f"answer {answer!r} is not one of the prompt's options: {row.options}"
                 )
+            self._touch(session, row.job_id)
             row.answer = answer
             row.answered_by = actor
             row.answered_at = self._clock()
@@ -307,6 +346,8 @@ class Repository:
                     select(PromptRow).where(PromptRow.job_id == job_id, PromptRow.answer.is_(None))
                 )
             )
+            if rows:
+                self._touch(session, job_id)
             for row in rows:
                 row.answer = answer
                 row.answered_by = actor

@@ -13,6 +13,7 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import ParamSpec, TypeVar
 
 from cell.store.repository import Repository, make_engine
+from cell.store.views import JobViews
 
 P = ParamSpec("P")
 T = TypeVar("T")
@@ -22,6 +23,7 @@ class Store:
     def __init__(self, repo: Repository, executor: ThreadPoolExecutor) -> None:
         self.repo = repo
         self._executor = executor
+        self.views = JobViews(self)
 
     @classmethod
     async def open(cls, url: str) -> Store:
