@@ -130,13 +130,22 @@ class Listening:
 @contextlib.asynccontextmanager
 async def serve_http(app: FastAPI, host: str, port: int) -> AsyncIterator[Listening]:
     """Serve the app with uvicorn on an already bound socket (so port 0 is known at once)."""
-    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    # IPPROTO_TCP explicitly: asyncio sets TCP_NODELAY only on sockets it knows are TCP, and
+    # accepted connections inherit the listener's; with Nagle on a keep-alive reply waits
+    # ~40 ms for the client's ACK.
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM, socket.IPPROTO_TCP)
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     sock.bind((host, port))
     sock.listen(128)
     sock.setblocking(False)
+    # No per-message deflate: it would compress every event once per client.
     config = uvicorn.Config(
-        app, log_config=None, access_log=False, lifespan="on", ws="websockets-sansio"
+        app,
+        log_config=None,
+        access_log=False,
+        lifespan="on",
+        ws="websockets-sansio",
+        ws_per_message_deflate=False,
     )
     server = uvicorn.Server(config)
     task = asyncio.create_task(server.serve(sockets=[sock]), name="uvicorn")
@@ -149,10 +158,17 @@ async def serve_http(app: FastAPI, host: str, port: int) -> AsyncIterator[Listen
         sock.close()
 
 
+def console_url(listening: Listening, token: str | None) -> str:
+    """The console's address; with a token in the fragment, which signs the page in (a
+    fragment is never sent to the server, so the token stays out of access logs)."""
+    return f"{listening.url}/" if token is None else f"{listening.url}/#token={token}"
+
+
 def banner(listening: Listening, token: str | None, emulated: bool) -> str:
     lines = [f"FlexCell serving {listening.url}/api/v1 (OpenAPI: {listening.url}/docs)"]
     if emulated:
         lines.append("cell: emulated (SimCell in a child process)")
+    lines.append(f"console: {console_url(listening, token)}")
     if token is not None:
         lines.append(f"operator token: {token}")
         lines.append(f"    {listening.url}/api/v1/cell  (Authorization: Bearer {token})")

@@ -19,6 +19,7 @@ from cell.supervisor.catalog import PlanCatalog
 from cell.supervisor.devices import CellDevices, DeviceManager
 from cell.supervisor.ports import GraspPlanner, PartFinder
 from cell.supervisor.supervisor import SequencerFactory, Supervisor
+from cell.supervisor.telemetry import CellTelemetry
 
 log = structlog.get_logger(__name__)
 
@@ -27,8 +28,10 @@ log = structlog.get_logger(__name__)
 class Service:
     services: Services
     app: FastAPI
+    telemetry: CellTelemetry
 
     async def close(self) -> None:
+        await self.telemetry.stop()
         await self.services.supervisor.close()
         await self.services.store.close()
 
@@ -48,9 +51,14 @@ async def build_service(
     store = await Store.open(settings.resolved_database_url())
     bus = EventBus(store, settings.api.websocket_queue)
     manager = DeviceManager(
-        devices, settings.devices.reconnect_interval_s, settings.devices.connect_timeout_s
+        devices,
+        settings.devices.reconnect_interval_s,
+        settings.devices.connect_timeout_s,
+        faults=settings.devices.faults,
     )
     catalog = PlanCatalog(settings.plan_dir, settings.solver)
+    telemetry = CellTelemetry(manager, settings.telemetry, sim_time)
+    finder = telemetry.overlays.watch(finder)
     supervisor = Supervisor(settings, store, bus, manager, finder, grasper, sequencer, catalog)
     restored = await supervisor.start()
     if restored:
@@ -69,4 +77,7 @@ async def build_service(
         emulated=emulated,
         sim_time=sim_time,
     )
-    return Service(services, create_app(services))
+    app = create_app(services)
+    app.state.telemetry = telemetry
+    telemetry.start()
+    return Service(services, app, telemetry)

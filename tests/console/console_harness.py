@@ -3,8 +3,10 @@
 The service is the real one (store, bus, supervisor, API, console) served by uvicorn on an
 ephemeral 127.0.0.1 port in the test's event loop. Its devices are the supervisor tests'
 in-memory cell (tests/cell/fakes.py), so a whole job runs in seconds and the test can pause
-arm moves (`World.block_moves`) or take a part away. The browser reaches the service through
-a TCP relay the test can cut, which is how a dropped connection is produced.
+arm moves (`World.block_moves`) or take a part away. Frames are stamped with the wall clock
+and detections carry a drawn overlay (PNG), as a real camera and the vision's would. The
+browser reaches the service through a TCP relay the test can cut, which is how a dropped
+connection is produced.
 """
 
 from __future__ import annotations
@@ -14,10 +16,14 @@ import contextlib
 import json
 import socket
 import sys
+import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
+import cv2
+import numpy as np
 import uvicorn
 
 CHROMIUM = Path("/usr/bin/chromium")
@@ -36,7 +42,15 @@ DOCS_IMG = Path(__file__).resolve().parents[2] / "docs" / "img"
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "cell"))
 
-from fakes import FakeFinder, World, fake_devices  # noqa: E402
+from fakes import (  # noqa: E402
+    INTRINSICS,
+    FakeArm,
+    FakeCamera,
+    FakeFinder,
+    FakeFixture,
+    FakeGripper,
+    World,
+)
 
 from cell.api.services import Services  # noqa: E402
 from cell.grasp.model import Orientation  # noqa: E402
@@ -44,6 +58,9 @@ from cell.grasp.parts import load_parts  # noqa: E402
 from cell.service import Service, build_service  # noqa: E402
 from cell.settings import ApiToken, Settings, load_settings  # noqa: E402
 from cell.supervisor.adapters import PlannerGrasper, mip_sequencer  # noqa: E402
+from cell.supervisor.devices import CellDevices  # noqa: E402
+from cell.supervisor.ports import Detection, View  # noqa: E402
+from drivers.devices.interfaces import Frame  # noqa: E402
 from plans.layout import load_layout  # noqa: E402
 
 TOKENS = {
@@ -64,6 +81,51 @@ SKIP_REASON = (
     "browser tests need Debian's Chromium at /usr/bin/chromium "
     "(apt-get install -y chromium); Playwright must not download its own browser"
 )
+
+
+class StampedCamera(FakeCamera):
+    """Each frame stamped with the wall clock when it was taken, as HttpCamera does."""
+
+    async def grab(self) -> Frame:
+        return Frame(np.full((48, 64, 3), self.level, np.uint8), time.time(), INTRINSICS)
+
+
+class OverlayFinder(FakeFinder):
+    """The fake finder's detections, each with an overlay drawn on the view's frame."""
+
+    async def find(self, view: View, parts: Sequence[object]) -> list[Detection]:
+        found = await super().find(view, parts)
+        image = view.frame.image.copy()
+        cv2.circle(image, (32, 24), 12, (0, 255, 0), 2)
+        ok, png = cv2.imencode(".png", image)
+        assert ok
+        return [Detection(d.located, d.confidence, d.pose_name, png.tobytes()) for d in found]
+
+
+class MoveGate(asyncio.Event):
+    """`World.block_moves` letting arm moves through one by one: `waiting` is set while a
+    move waits at the gate, that is once the move before it returned and its pose is cached.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.waiting = asyncio.Event()
+        self.waiting_since = 0.0
+
+    async def wait(self) -> Literal[True]:
+        if not self.is_set():
+            self.waiting_since = time.time()
+            self.waiting.set()
+        return await super().wait()
+
+    def release_one(self) -> None:
+        self.waiting.clear()
+        self.set()
+        self.clear()
+
+
+def live_devices(world: World) -> CellDevices:
+    return CellDevices(FakeArm(world), FakeGripper(world), FakeFixture(world), StampedCamera())
 
 
 def world_with(*missing: str) -> World:
@@ -176,8 +238,8 @@ async def start_live(tmp: Path, world: World) -> Live:
     settings = live_settings(tmp)
     service = await build_service(
         settings,
-        fake_devices(world),
-        FakeFinder(world),
+        live_devices(world),
+        OverlayFinder(world),
         PlannerGrasper(load_parts(), settings.grasp),
         mip_sequencer(settings.solver),
     )

@@ -64,3 +64,20 @@ async def test_a_viewer_sees_the_cell_but_no_controls(tmp_path: Path, browser: A
         assert errors == []
     finally:
         await live.close()
+
+
+async def test_the_banner_url_signs_in_and_the_token_leaves_the_address_bar(
+    tmp_path: Path, browser: Any
+) -> None:
+    live = await start_live(tmp_path, world_with())
+    try:
+        page = await browser.new_page()
+        errors = watch_errors(page)
+        await page.goto(f"{live.url}#token={TOKENS['operator']}")
+        await expect(page.get_by_test_id("role")).to_have_text("operator")
+        await expect(page.locator("#link")).to_have_attribute("data-state", "live")
+        # replaceState: the token is neither in the address bar nor in the tab's history.
+        assert await page.evaluate("location.href") == live.url
+        assert errors == []
+    finally:
+        await live.close()

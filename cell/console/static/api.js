@@ -30,14 +30,15 @@ export class Api {
       throw new ApiError(response.status, parsed);
     }
     if (type.includes("json")) return response.json();
-    return response.blob();
+    return { blob: await response.blob(), headers: response.headers };
   }
 
-  session() { return this.request("GET", "/console/session"); }
+  session() { return this.request("GET", "/session"); }
   cell() { return this.request("GET", "/cell"); }
   plans() { return this.request("GET", "/plans"); }
   plan(name) { return this.request("GET", `/plans/${encodeURIComponent(name)}`); }
   job(id) { return this.request("GET", `/jobs/${encodeURIComponent(id)}`); }
+  // {blob, headers}: X-Frame-Timestamp and X-Vision-Overlay describe the image sent.
   frame() { return this.request("GET", "/cell/frame.png"); }
   createJob(plan) { return this.request("POST", "/jobs", { plan, start: true }); }
   command(jobId, command) {

@@ -1,22 +1,22 @@
 // The operator console: sign-in, the live stream, and the views, redrawn once per frame.
 
 import { Api, ApiError } from "./api.js";
-import { $, clock, esc, html, num, seconds, text } from "./dom.js";
+import { $, clock, esc, html, num, seconds, stamp, text } from "./dom.js";
 import { renderGraph } from "./graph.js";
+import { CellFeed } from "./live.js";
 import { AT_REST, Model } from "./model.js";
 import { Stream } from "./stream.js";
 import { renderTimeline } from "./timeline.js";
 
 const TOKEN_KEY = "flexcell.token";
-const CELL_POLL_MS = 1000;
-const FRAME_MIN_INTERVAL_MS = 500;
 const LOG_ROWS = 500;
 const COMMANDS = ["hold", "unhold", "stop", "abort", "clear", "reset"];
 
 const session = {
-  api: null, stream: null, who: null, model: new Model(), plans: [], planDefs: new Map(),
-  dirty: new Set(), scheduled: false, frameRequested: false, busy: false, poller: null, ticker: null,
-  renderedSeq: -1, filter: "", drops: 0, frameUrl: null, frames: 0, lastFrameStamp: null,
+  api: null, stream: null, feed: null, who: null, model: new Model(), plans: [],
+  planDefs: new Map(), dirty: new Set(), scheduled: false, busy: false, ticker: null,
+  renderedSeq: -1, filter: "", drops: 0, frameUrl: null, frames: 0, frameId: null,
+  frameLoading: false, frameAgain: false, cellUpdated: null,
 };
 
 // --- rendering, batched: any number of events between two frames cost one redraw per view
@@ -53,6 +53,7 @@ function renderCell() {
   html("device-rows", rows.join("") || '<tr><td colspan="4">No devices reported.</td></tr>');
   const arm = cell?.arm;
   text("arm-pose", arm ? `(${num(arm.position_mm)}) mm, q [${num(arm.quaternion, 4)}]` : "");
+  $("arm-pose").dataset.position = arm ? arm.position_mm.join(",") : "";
   const g = cell?.gripper;
   text("gripper-state", g
     ? `config ${g.config ?? "–"}, fingers (${num(g.finger_positions_mm)}) mm, tactile ` +
@@ -72,6 +73,7 @@ function renderCell() {
       : "real cell";
   }
   text("cell-mode", mode);
+  text("cell-updated", session.cellUpdated ? `updated ${stamp(session.cellUpdated)}` : "");
 }
 
 function renderJob() {
@@ -237,11 +239,9 @@ function showLink(state, attempt, detail) {
     link.dataset.state = "connecting";
     $("link-text").textContent = "Connecting…";
   }
-  if (state === "live") startPolling();
-  else stopPolling();
 }
 
-// --- data the stream does not carry: plans, pose and device state, the camera frame
+// --- data the event stream does not carry: plans, the cell's telemetry, the camera frame
 
 async function loadPlans() {
   session.plans = await session.api.plans();
@@ -260,41 +260,36 @@ async function ensurePlan(name) {
   mark("graph");
 }
 
-function startPolling() {
-  if (session.poller) return;
-  session.poller = setInterval(pollCell, CELL_POLL_MS);
+function onCell(msg) {
+  session.model.telemetry(msg.data);
+  session.cellUpdated = msg.ts;
+  mark("cell");
 }
 
-function stopPolling() {
-  clearInterval(session.poller);
-  session.poller = null;
+function onFrame(msg) {
+  if (msg.data.id === session.frameId) return;
+  session.frameId = msg.data.id;
+  requestFrame();
 }
 
-async function pollCell() {
-  try {
-    const cell = await session.api.cell();
-    session.model.cell = cell;
-    mark("cell");
-    const stamp = cell.frame ? `${cell.frame.timestamp_s}/${cell.frame.overlay}` : null;
-    if (stamp && stamp !== session.lastFrameStamp) requestFrame();
-  } catch (err) {
-    handleAuthError(err);
-  }
+function showFeed(state) {
+  $("cell").dataset.feed = state;
 }
 
+// One image request at a time; frames announced meanwhile are folded into one more request,
+// so the page never fetches faster than the telemetry rate nor falls behind it.
 function requestFrame() {
-  if (session.frameRequested) return;
-  session.frameRequested = true;
-  setTimeout(loadFrame, FRAME_MIN_INTERVAL_MS);
+  if (session.frameLoading) {
+    session.frameAgain = true;
+    return;
+  }
+  loadFrame();
 }
 
 async function loadFrame() {
+  session.frameLoading = true;
   try {
-    // The cell first: its frame info then describes the image fetched right after it.
-    const cell = await session.api.cell();
-    session.model.cell = cell;
-    mark("cell");
-    const blob = await session.api.frame();
+    const { blob, headers } = await session.api.frame();
     const url = URL.createObjectURL(blob);
     const img = $("frame");
     const old = session.frameUrl;
@@ -303,15 +298,24 @@ async function loadFrame() {
     session.frameUrl = url;
     session.frames += 1;
     img.dataset.frames = String(session.frames);
-    const info = cell?.frame;
-    session.lastFrameStamp = info ? `${info.timestamp_s}/${info.overlay}` : null;
-    const what = info?.overlay ? "with vision overlay" : "without overlay";
-    img.alt = `Camera frame ${what}, ${info ? `${info.width}×${info.height}` : ""}`;
-    text("frame-caption", `Frame ${session.frames} ${what}, received ${new Date().toLocaleTimeString([], { hour12: false })}`);
+    // The headers describe the image received, which may be newer than the one announced.
+    const taken = headers.get("X-Frame-Timestamp");
+    const overlay = headers.get("X-Vision-Overlay") === "1";
+    img.dataset.timestamp = taken ?? "";
+    img.dataset.overlay = overlay ? "1" : "0";
+    const what = overlay ? "with vision overlay" : "without overlay";
+    const when = taken === null ? "frame time unknown" : `taken at ${stamp(Number(taken))}`;
+    img.alt = `Camera frame ${what}, ${when}`;
+    text("frame-caption", `Frame ${session.frames} ${what}`);
+    text("frame-time", `${when} (camera clock), received ${stamp(Date.now() / 1000)}`);
   } catch (err) {
     if (!(err instanceof ApiError && err.status === 404)) handleAuthError(err);
   } finally {
-    session.frameRequested = false;
+    session.frameLoading = false;
+    if (session.frameAgain) {
+      session.frameAgain = false;
+      requestFrame();
+    }
   }
 }
 
@@ -335,14 +339,12 @@ function onSnapshot(msg, resumed) {
   if (!resumed) session.renderedSeq = -1;
   mark(...views);
   ensurePlan(session.model.job.plan).catch(handleAuthError);
-  if (msg.data.cell?.frame) requestFrame();
 }
 
 function onEvent(msg, replay) {
   const changed = session.model.apply(msg, replay);
-  mark(...changed.filter((v) => v !== "refetch" && v !== "frame"));
+  mark(...changed.filter((v) => v !== "refetch"));
   if (changed.includes("refetch")) refetchJob();
-  if (changed.includes("frame")) requestFrame();
 }
 
 // --- actions
@@ -435,6 +437,13 @@ async function signIn(token) {
     onUnauthorized: (reason) => signOut(`Signed out: ${reason}`),
   });
   session.stream.start();
+  session.feed = new CellFeed(token, {
+    onCell,
+    onFrame,
+    onLink: showFeed,
+    onUnauthorized: () => signOut("Signed out: the token is not valid"),
+  });
+  session.feed.start();
   session.ticker = setInterval(() => {
     if (session.model.job.steps.some((s) => s.status === "running")) mark("timeline");
   }, 1000);
@@ -444,9 +453,12 @@ async function signIn(token) {
 function signOut(reason = "") {
   sessionStorage.removeItem(TOKEN_KEY);
   if (session.stream) session.stream.stop();
-  stopPolling();
+  if (session.feed) session.feed.stop();
   clearInterval(session.ticker);
   session.stream = null;
+  session.feed = null;
+  session.frameId = null;
+  session.cellUpdated = null;
   session.api = null;
   session.who = null;
   delete document.body.dataset.role;
@@ -499,7 +511,11 @@ function wire() {
     ensurePlan(e.target.value).catch(handleAuthError);
     mark("graph");
   });
-  const saved = sessionStorage.getItem(TOKEN_KEY);
+  // `flexcell serve` prints the console's URL with #token=…: sign in with it, then drop it
+  // from the address bar and the history (the fragment never reaches the server).
+  const fromUrl = new URLSearchParams(location.hash.slice(1)).get("token");
+  if (fromUrl) history.replaceState(null, "", location.pathname + location.search);
+  const saved = fromUrl || sessionStorage.getItem(TOKEN_KEY);
   if (saved) trySignIn(saved);
   else $("token").focus();
 }

@@ -21,6 +21,15 @@ export function clock(ts) {
   return new Date(ts * 1000).toLocaleTimeString([], { hour12: false });
 }
 
+// A device timestamp: a wall-clock time to the millisecond, or seconds on the device's own
+// clock (the emulated cell counts from its start).
+export function stamp(ts) {
+  if (ts === null || ts === undefined || Number.isNaN(ts)) return "–";
+  if (ts < 1e9) return `${ts.toFixed(3)} s`;
+  const d = new Date(ts * 1000);
+  return `${d.toLocaleTimeString([], { hour12: false })}.${String(d.getMilliseconds()).padStart(3, "0")}`;
+}
+
 export function seconds(s) {
   if (s === null || s === undefined) return "–";
   return s < 10 ? `${s.toFixed(2)} s` : `${s.toFixed(1)} s`;

@@ -19,7 +19,6 @@ export class Model {
     this.job = emptyJob();
     this.events = [];
     this.kinds = new Set();
-    this.frameStamp = 0;
   }
 
   // A snapshot replaces cell and job; on a resumed stream the log is kept (the replayed
@@ -33,7 +32,12 @@ export class Model {
       this.kinds = new Set();
       for (const event of job?.events || []) this.log(event);
     }
-    return ["cell", "job", "prompts", "graph", "timeline", "log", "controls", "frame"];
+    return ["cell", "job", "prompts", "graph", "timeline", "log", "controls"];
+  }
+
+  // A telemetry `cell` message: the latest devices, pose, gripper and fixture.
+  telemetry(data) {
+    this.cell = { ...(this.cell || {}), ...data };
   }
 
   log(event) {
@@ -121,9 +125,6 @@ export class Model {
           this.cell.devices = devices;
           changed.push("cell");
         }
-        break;
-      case "detection":
-        changed.push("frame");
         break;
       default:
         break;
