@@ -41,9 +41,21 @@ class JobControl:
             self._changed.notify_all()
             return transition
 
-    async def complete(self, reason: str = "", actor: str = "supervisor") -> Transition:
-        """The acting state's work is done: take its state-complete transition."""
+    async def complete(
+        self, of: State, reason: str = "", actor: str = "supervisor"
+    ) -> Transition | None:
+        """State `of`'s work is done: take its state-complete transition, if the job is still
+        in `of` (None otherwise). An operator's command may have moved it on meanwhile: an
+        abort arriving while the runner finishes a hold must not be completed as the hold."""
         async with self._changed:
+            if self.machine.state is not of:
+                log.info(
+                    "state_complete_skipped",
+                    job=self.job_id,
+                    of=of.value,
+                    state=self.machine.state.value,
+                )
+                return None
             transition = self.machine.complete(reason)
             await self._publish(transition, actor)
             self._changed.notify_all()

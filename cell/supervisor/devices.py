@@ -5,6 +5,15 @@ the two conditions the runner acts on: `DeviceLost` (the connection is gone or t
 came: suspend, reconnect, carry on) and `DeviceFault` (the device answered with an error:
 hold for an operator). The API reads cached state only, so a busy controller is never asked
 twice at once and a status page cannot slow the cell down.
+
+A motion whose outcome is unknown (RAPID's `MotionOutcomeUnknown`; Galil's
+`GalilMotionUnknown`: the link failed after `XQ` went out or while waiting for the program's
+done bit) is never re-sent blindly. For the arm the step reads the pose back and its absolute
+targets make a re-run exact. For a Galil device the next call first settles the motion:
+the controller is read back (thread, done bit, positions, tactile inputs); a finished motion
+is not started again, an unconfirmed one holds the job naming the device and what was read.
+Camera frames are checked (missing or black: grab again, then hold), and while a part is
+held the tactile pads are read before each arm or fixture command (a slipped part holds).
 """
 
 from __future__ import annotations
@@ -14,25 +23,42 @@ import time
 from collections.abc import Awaitable, Callable, Mapping
 from dataclasses import asdict, dataclass, field
 from enum import StrEnum
-from typing import Any, TypeVar
+from typing import Any, Protocol, TypeVar, runtime_checkable
 
+import httpx
 import structlog
 
-from cell.supervisor.errors import DeviceLost
+from cell.settings import FaultHandling
+from cell.supervisor.errors import DeviceLost, HoldRequired
+from drivers.devices.camera import CameraError
+from drivers.devices.galil_device import MotionCheck
 from drivers.devices.galil_gripper import GraspFailed
 from drivers.devices.interfaces import (
     Arm,
     Camera,
+    ContactReport,
+    FingerConfig,
     Fixture,
     FixtureState,
     Frame,
     Gripper,
     GripperState,
+    Intrinsics,
     Lifecycle,
     Pose,
 )
-from drivers.galil.errors import GalilConnectionError, GalilError, GalilTimeout
-from drivers.rapid.client import ControllerUnreachable, MotionOutcomeUnknown, RapidError
+from drivers.galil.errors import (
+    GalilConnectionError,
+    GalilError,
+    GalilMotionUnknown,
+    GalilTimeout,
+)
+from drivers.rapid.client import (
+    ControllerUnreachable,
+    MotionOutcomeUnknown,
+    RapidError,
+    ReplyError,
+)
 
 log = structlog.get_logger(__name__)
 T = TypeVar("T")
@@ -44,9 +70,11 @@ _LOST: tuple[type[BaseException], ...] = (
     GalilConnectionError,
     GalilTimeout,
     ControllerUnreachable,
+    ReplyError,
     MotionOutcomeUnknown,
 )
-_OUTCOME_UNKNOWN: tuple[type[BaseException], ...] = (MotionOutcomeUnknown,)
+# A motion command was under way: it may have run, partly or wholly.
+_OUTCOME_UNKNOWN: tuple[type[BaseException], ...] = (MotionOutcomeUnknown, GalilMotionUnknown)
 # Errors the device reported itself: it is connected but something is wrong with the task.
 _FAULT: tuple[type[BaseException], ...] = (GalilError, RapidError)
 
@@ -60,6 +88,131 @@ class DeviceFault(Exception):
 
 class NoContact(DeviceFault):
     """The fingers closed without the tactile pads reporting contact."""
+
+
+@runtime_checkable
+class SettlesMotion(Protocol):
+    """A device that can read back a motion whose outcome a lost link left unknown."""
+
+    async def settle_motion(self) -> MotionCheck | None: ...
+
+
+class CheckedCamera:
+    """The camera with each frame checked: a missing or black frame is grabbed again, and
+    after `grab_retries` more the grab raises `DeviceFault` (the job holds)."""
+
+    def __init__(self, camera: Camera, settings: FaultHandling) -> None:
+        self.inner = camera
+        self._settings = settings
+
+    @property
+    def name(self) -> str:
+        return self.inner.name
+
+    @property
+    def connected(self) -> bool:
+        return self.inner.connected
+
+    async def connect(self) -> None:
+        await self.inner.connect()
+
+    async def initialise(self) -> None:
+        await self.inner.initialise()
+
+    async def close(self) -> None:
+        await self.inner.close()
+
+    async def intrinsics(self) -> Intrinsics:
+        return await self.inner.intrinsics()
+
+    async def grab(self) -> Frame:
+        attempts = self._settings.grab_retries + 1
+        problem = ""
+        for attempt in range(attempts):
+            try:
+                frame = await self.inner.grab()
+            except CameraError as exc:
+                if _transport_failure(exc):
+                    # Closed, so the reconnect opens a fresh session.
+                    await self.inner.close()
+                    raise ConnectionError(str(exc)) from exc
+                problem = f"missing frame ({exc})"
+            else:
+                peak = int(frame.image.max()) if frame.image.size else 0
+                if peak > self._settings.black_level:
+                    return frame
+                problem = f"black frame (brightest pixel {peak} of 255)"
+            log.warning("camera_bad_frame", attempt=attempt + 1, problem=problem)
+        raise DeviceFault(self.name, f"{problem} in {attempts} grabs")
+
+
+def _transport_failure(exc: BaseException) -> bool:
+    """The camera server did not answer at all (as opposed to answering badly)."""
+    cause = exc.__cause__
+    return isinstance(cause, httpx.TransportError | OSError)
+
+
+@dataclass
+class _Grip:
+    """What the pads touched right after a grasp, while the part is held."""
+
+    touching: tuple[int, ...]
+
+
+class WatchedGripper:
+    """The gripper, remembering which pads touch a held part until it lets go.
+
+    `grasped` is set by a grasp that holds; `DeviceManager` takes the pads touching at the
+    first check after it (before the first move) as the ones that must keep touching, so
+    that pads that only pressed while the fingers closed, or never report, do not count.
+    """
+
+    def __init__(self, gripper: Gripper) -> None:
+        self.inner = gripper
+        self.grip: _Grip | None = None
+        self.grasped = False
+
+    def __getattr__(self, name: str) -> Any:
+        # Driver extras (settle_motion, client, settings) stay reachable.
+        return getattr(self.inner, name)
+
+    @property
+    def name(self) -> str:
+        return self.inner.name
+
+    @property
+    def connected(self) -> bool:
+        return self.inner.connected
+
+    async def connect(self) -> None:
+        await self.inner.connect()
+
+    async def initialise(self) -> None:
+        self.grip, self.grasped = None, False
+        await self.inner.initialise()
+
+    async def close(self) -> None:
+        await self.inner.close()
+
+    async def preshape(self, config: FingerConfig, opening_mm: float) -> None:
+        self.grip, self.grasped = None, False
+        await self.inner.preshape(config, opening_mm)
+
+    async def grasp(self, fingers: int) -> ContactReport:
+        self.grip, self.grasped = None, False
+        report = await self.inner.grasp(fingers)
+        self.grasped = report.holding
+        return report
+
+    async def release(self) -> None:
+        self.grip, self.grasped = None, False
+        await self.inner.release()
+
+    async def state(self) -> GripperState:
+        return await self.inner.state()
+
+    async def stop(self) -> None:
+        await self.inner.stop()
 
 
 class Link(StrEnum):
@@ -76,6 +229,8 @@ class DeviceStatus:
     link: Link = Link.CLOSED
     since: float = field(default_factory=time.time)
     last_error: str = ""
+    recovery: str = ""
+    """What the read-back after the last lost link found (a motion confirmed finished)."""
 
     def as_dict(self) -> dict[str, Any]:
         data = asdict(self)
@@ -109,8 +264,16 @@ class DeviceManager:
         reconnect_interval_s: float,
         connect_timeout_s: float,
         on_status: StatusListener | None = None,
+        faults: FaultHandling | None = None,
     ) -> None:
-        self.devices = devices
+        self.faults = faults or FaultHandling()
+        self._gripper = WatchedGripper(devices.gripper)
+        self.devices = CellDevices(
+            devices.arm, self._gripper, devices.fixture, CheckedCamera(devices.camera, self.faults)
+        )
+        self._raw = devices
+        # Devices with a motion left in flight by a lost link: settled before the next call.
+        self._unsettled: set[str] = set()
         self._interval = reconnect_interval_s
         self._connect_timeout = connect_timeout_s
         self._on_status = on_status
@@ -132,6 +295,10 @@ class DeviceManager:
     def _device(self, name: str) -> Lifecycle:
         return dict(self.devices.items())[name]
 
+    def _driver(self, name: str) -> Lifecycle:
+        """The device as the driver made it (not the checking wrapper)."""
+        return dict(self._raw.items())[name]
+
     @property
     def all_connected(self) -> bool:
         return all(s.link is Link.CONNECTED for s in self.status.values())
@@ -151,22 +318,87 @@ class DeviceManager:
             await self._on_status(status)
 
     async def call(self, name: str, action: Callable[[], Awaitable[T]]) -> T:
-        """Run one device command; connection trouble -> `DeviceLost`, device error -> fault."""
+        """Run one device command; connection trouble -> `DeviceLost`, device error -> fault.
+
+        A motion left in flight by a lost link is settled first, and while a part is held
+        the pads are checked before the arm or the fixture moves.
+        """
+        if name in self._unsettled:
+            await self._mapped(name, lambda: self._settle(name))
+        if name in ("arm", "fixture") and (self._gripper.grasped or self._gripper.grip):
+            await self._check_grip(name)
+        return await self._mapped(name, action)
+
+    async def _mapped(self, name: str, action: Callable[[], Awaitable[T]]) -> T:
         try:
             return await action()
         except _LOST as exc:
-            unknown = isinstance(exc, _OUTCOME_UNKNOWN) or bool(
-                getattr(exc, "outcome_unknown", False)
-            )
-            await self._set(name, Link.LOST, str(exc))
-            raise DeviceLost(name, str(exc) or type(exc).__name__, unknown) from exc
+            unknown = isinstance(exc, _OUTCOME_UNKNOWN)
+            if unknown and isinstance(self._driver(name), SettlesMotion):
+                self._unsettled.add(name)
+            detail = lost_detail(exc)
+            if unknown and "outcome unknown" not in detail:
+                detail += "; motion outcome unknown"
+            await self._set(name, Link.LOST, detail)
+            raise DeviceLost(name, detail, unknown) from exc
         except GraspFailed as exc:
             raise NoContact(name, str(exc)) from exc
         except _FAULT as exc:
             raise DeviceFault(name, str(exc)) from exc
         except OSError as exc:
-            await self._set(name, Link.LOST, str(exc))
-            raise DeviceLost(name, str(exc) or type(exc).__name__) from exc
+            detail = lost_detail(exc)
+            await self._set(name, Link.LOST, detail)
+            raise DeviceLost(name, detail) from exc
+
+    async def _settle(self, name: str) -> None:
+        """Read back the motion a lost link left in flight (see the module text)."""
+        device = self._driver(name)
+        assert isinstance(device, SettlesMotion)
+        try:
+            check = await device.settle_motion()
+        except GalilError as exc:
+            if not isinstance(exc, GalilConnectionError | GalilTimeout):
+                # Unconfirmed (or the read-back refused): the operator decides; the next
+                # command is theirs to allow.
+                self._unsettled.discard(name)
+            raise
+        self._unsettled.discard(name)
+        if check is None:
+            return
+        status = self.status[name]
+        status.recovery = f"{check.label} confirmed finished after reconnecting: {check.state}"
+        log.info("device_motion_confirmed", device=name, label=check.label, state=check.state)
+        if self._on_status is not None:
+            await self._on_status(status)
+        if name == "gripper":
+            self.gripper_state = await self.devices.gripper.state()
+        elif name == "fixture":
+            self.fixture_state = await self.devices.fixture.state()
+
+    async def _check_grip(self, before: str) -> None:
+        """Hold when the part held has slipped: the pads that touched it no longer do."""
+        gripper = self._gripper
+        state = await self.refresh_gripper()
+        touching = tuple(i for i, t in enumerate(state.tactile) if t)
+        if gripper.grasped:
+            gripper.grasped = False
+            gripper.grip = _Grip(touching)
+            return
+        grip = gripper.grip
+        wanted = self.faults.transport_min_contacts
+        # A gripper without tactile readings (or a grasp on fewer pads) cannot tell.
+        if grip is None or len(grip.touching) < wanted:
+            return
+        if sum(1 for i in grip.touching if state.tactile[i]) >= wanted:
+            return
+        self._gripper.grip = None
+        lost = ", ".join("ABC"[i] for i in grip.touching if not state.tactile[i])
+        text = (
+            f"gripper: part slipped: tactile contact lost on {lost} before the {before} moved; "
+            "take the part from the gripper, put it back on the table, then resume"
+        )
+        log.warning("part_slipped", before=before, lost=lost)
+        raise HoldRequired("part_slipped", text, ("done",))
 
     async def connect(self, name: str) -> bool:
         """One connection attempt; True when the device is connected afterwards."""
@@ -181,7 +413,7 @@ class DeviceManager:
         try:
             with_timeout = asyncio.wait_for(device.connect(), self._connect_timeout)
             await with_timeout
-        except (OSError, TimeoutError, GalilError, RapidError) as exc:
+        except (OSError, TimeoutError, GalilError, RapidError, CameraError) as exc:
             await self._set(name, Link.LOST, str(exc) or type(exc).__name__)
             return False
         await self._set(name, Link.CONNECTED)
@@ -289,3 +521,28 @@ class DeviceManager:
                 "clamped": fixture.clamped,
             },
         }
+
+
+def lost_detail(exc: BaseException) -> str:
+    """What went wrong with the link, said first in a few words, then the driver's text."""
+    text = str(exc) or type(exc).__name__
+    chain: list[BaseException] = []
+    seen: BaseException | None = exc
+    while seen is not None and len(chain) < 8:
+        chain.append(seen)
+        seen = seen.__cause__ or seen.__context__
+    words = " ".join(str(e) + type(e).__name__ for e in chain).lower()
+    timeout = ("no reply", "timed out", "timeout")
+    if any(isinstance(e, GalilTimeout | TimeoutError) for e in chain) or any(
+        t in words for t in timeout
+    ):
+        cause = "no reply (stalled)"
+    elif any(isinstance(e, ConnectionRefusedError) for e in chain) or "refused" in words:
+        cause = "connection refused"
+    elif any(isinstance(e, ConnectionResetError) for e in chain) or "reset" in words:
+        cause = "reset by peer"
+    elif "closed" in words or any(isinstance(e, EOFError) for e in chain):
+        cause = "closed by the device"
+    else:
+        return text
+    return f"{cause}: {text}"

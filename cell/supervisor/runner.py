@@ -43,12 +43,12 @@ class JobRunner:
         if control.state is State.STARTING or self.reinitialise:
             await self.steps.run("initialise", self._initialise)
         if control.state is State.STARTING:
-            await control.complete()
+            await control.complete(State.STARTING)
         await self._execute()
         await self.steps.checkpoint()
-        await control.complete()
+        await control.complete(State.EXECUTE)
         await self.steps.run("report", lambda: self._report(time.perf_counter() - started))
-        await control.complete(reason="assembly complete")
+        await control.complete(State.COMPLETING, reason="assembly complete")
 
     async def _initialise(self) -> dict[str, Any]:
         devices = self.ctx.devices

@@ -38,12 +38,13 @@ class StepRunner:
         store: Store,
         bus: EventBus,
         devices: DeviceManager,
+        first_index: int = 0,
     ) -> None:
         self.control = control
         self.store = store
         self.bus = bus
         self.devices = devices
-        self.index = 0
+        self.index = first_index
         self.current: str | None = None
         self.timings: list[dict[str, Any]] = []
 
@@ -61,16 +62,16 @@ class StepRunner:
             if state in _RUNNING:
                 return
             if state in (State.HOLDING, State.SUSPENDING):
-                await self.control.complete()
+                await self.control.complete(state)
             elif state is State.HELD:
                 await self.control.wait_for({State.UNHOLDING, State.STOPPING, State.ABORTING})
             elif state is State.SUSPENDED:
                 await self._wait_suspended()
             elif state in (State.UNHOLDING, State.UNSUSPENDING):
                 await self._devices_back()
-                await self.control.complete()
+                await self.control.complete(state)
             elif state is State.STOPPING:
-                await self.control.complete(reason="stopped at a checkpoint")
+                await self.control.complete(State.STOPPING, reason="stopped at a checkpoint")
                 raise JobEnded
             elif state is State.ABORTING:
                 # The supervisor cancels this task and stops the devices itself.
@@ -188,7 +189,7 @@ class StepRunner:
             )
 
     async def _suspend(self, exc: DeviceLost, step: str) -> None:
-        reason = f"{exc.device} connection lost during {step}: {exc.detail}"
+        reason = f"{exc.device}: connection lost during {step}: {exc.detail}"
         log.warning("device_lost", job=self.job_id, device=exc.device, step=step, error=exc.detail)
         if self.control.state is State.EXECUTE:
             await self.control.command(Command.SUSPEND, actor="supervisor", reason=reason)

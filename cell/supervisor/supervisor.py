@@ -199,6 +199,10 @@ class Supervisor:
         )
         await self._publish_answer(answered)
         control = await self._control(job_id)
+        if control.state is State.HOLDING:
+            # Answered before the hold took effect: unhold once it has, or the answer is
+            # lost and the job stays Held.
+            await control.wait_for(set(State) - {State.HOLDING})
         if control.state is State.HELD:
             await self.command(job_id, Command.UNHOLD.value, actor, role)
         return answered
@@ -235,11 +239,11 @@ class Supervisor:
                     await active.task
             stopped = await self.devices.stop_all()
             await self.bus.publish(job_id, "device", {"stop": stopped})
-            await control.complete(reason="aborted")
+            await control.complete(State.ABORTING, reason="aborted")
         elif command is Command.STOP and active is None:
-            await control.complete(reason="stopped")
+            await control.complete(State.STOPPING, reason="stopped")
         elif command is Command.CLEAR:
-            await control.complete(reason="cleared")
+            await control.complete(State.CLEARING, reason="cleared")
         elif command is Command.RESET:
             await self._reset(control)
 
@@ -252,7 +256,7 @@ class Supervisor:
             await self.store.run(
                 self.store.repo.update_job, control.job_id, checkpoint=progress.as_dict()
             )
-        await control.complete(reason="")
+        await control.complete(State.RESETTING, reason="")
 
     async def _close_prompts(self, job_id: str, actor: str) -> None:
         """Unhold without an answer confirms the open prompt with its first option."""
@@ -280,7 +284,9 @@ class Supervisor:
 
     async def _spawn(self, control: JobControl, reinitialise: bool) -> None:
         job = await self.job(control.job_id)
-        steps = StepRunner(control, self.store, self.bus, self.devices)
+        # After a restart or a resume the steps go on numbering where the job's left off.
+        done = await self.store.run(self.store.repo.list_steps, job.id)
+        steps = StepRunner(control, self.store, self.bus, self.devices, len(done))
         ctx = self._context(job, steps)
         task = asyncio.create_task(self._run(ctx, reinitialise), name=f"job-{job.id}")
         self._active[job.id] = _Active(control, task, steps)
@@ -331,7 +337,7 @@ class Supervisor:
             if control.state not in (State.ABORTING, State.ABORTED):
                 await control.command(Command.ABORT, actor="supervisor", reason=reason)
                 await self.devices.stop_all()
-                await control.complete(reason=reason)
+                await control.complete(State.ABORTING, reason=reason)
         finally:
             self._active.pop(control.job_id, None)
 

@@ -14,8 +14,7 @@ from pydantic import Field
 
 from drivers.devices.galil_device import GalilDevice, GalilDeviceSettings
 from drivers.devices.interfaces import FixtureState
-from drivers.galil import program
-from drivers.galil.errors import GalilWaitTimeout
+from drivers.galil import record as qr
 from drivers.galil.io_map import FIXTURE
 
 log = structlog.get_logger(__name__)
@@ -125,15 +124,15 @@ class GalilFixture(GalilDevice):
 
     async def _run(self, label: str, output: int, travel_s: float, message: str) -> None:
         timeout_s = travel_s * self.settings.timeout_factor + self.settings.timeout_margin_s
-        # Clear the bit first, so a stale 1 from the previous run cannot end the wait early.
-        await self._client.command(f"CB {output}")
-        await program.execute(self._client, label)
-        try:
-            await self._client.wait_output(
-                output, 1, timeout_s=timeout_s, label=label, message=message
-            )
-        except GalilWaitTimeout:
-            # A program that did not finish must not keep driving the axes.
-            await program.halt(self._client)
-            await self._client.command("ST")
-            raise
+        await self._run_program(label, output, timeout_s, message)
+
+    def describe(self, record: qr.DataRecord) -> str:
+        jaw = FIXTURE.axis("A")
+        rot = FIXTURE.axis(ROTATION_AXIS)
+        jaws = ", ".join(
+            f"{j} {record.axis(j).motor_position / jaw.counts_per_unit:.1f} mm" for j in JAWS
+        )
+        rotation = record.axis(ROTATION_AXIS).motor_position / rot.counts_per_unit
+        clamped = record.output(FIXTURE.outputs["fixing_done"]) == 1
+        clamp = "clamped" if clamped else "not clamped"
+        return f"jaws {jaws}, rotation {rotation:.1f} deg, {clamp}"

@@ -15,7 +15,7 @@ from pydantic import Field
 
 from drivers.devices.galil_device import GalilDevice, GalilDeviceSettings
 from drivers.devices.interfaces import ContactReport, FingerConfig, GripperState
-from drivers.galil import program
+from drivers.galil import record as qr
 from drivers.galil.errors import GalilError, GalilWaitTimeout
 from drivers.galil.io_map import FINGER_ROTATION_DEG, GRIPPER
 
@@ -74,7 +74,7 @@ class GalilGripper(GalilDevice):
         finger = GRIPPER.axis("A")
         rotation = GRIPPER.axis(ROTATION_AXIS)
         travel_s = max(finger.travel / finger.max_speed, rotation.travel / rotation.max_speed)
-        await self._run(
+        await self._run_program(
             "#INIT", GRIPPER.outputs["init_done"], self._timeout(travel_s), "Initialisation Done"
         )
 
@@ -112,7 +112,7 @@ class GalilGripper(GalilDevice):
             finger_mm=target_mm,
             rotation_deg=rotation_deg,
         )
-        await self._run(
+        await self._run_program(
             "#PREGRSP",
             GRIPPER.outputs["pregrasp_ready"],
             self._timeout(max(finger_s, rot_s)),
@@ -132,7 +132,7 @@ class GalilGripper(GalilDevice):
         )
         label = GRASP_LABELS[fingers]
         try:
-            await self._run(
+            await self._run_program(
                 label,
                 GRIPPER.outputs["grasp_done"],
                 self._timeout(max(remaining_s, 0.0)),
@@ -162,7 +162,9 @@ class GalilGripper(GalilDevice):
 
     async def release(self) -> None:
         """Motors off: the fingers let go (`#MOEN`)."""
-        await self._run("#MOEN", GRIPPER.outputs["motors_off"], self._timeout(0.0), "MOTORS OFF")
+        await self._run_program(
+            "#MOEN", GRIPPER.outputs["motors_off"], self._timeout(0.0), "MOTORS OFF"
+        )
 
     async def stop(self) -> None:
         """Stop motion, then abort motion and programs (`ST`, `AB`)."""
@@ -194,19 +196,12 @@ class GalilGripper(GalilDevice):
     def _timeout(self, travel_s: float) -> float:
         return travel_s * self.settings.timeout_factor + self.settings.timeout_margin_s
 
-    async def _run(self, label: str, output: int, timeout_s: float, message: str) -> None:
-        # Clear the bit first, so a stale 1 from the previous run cannot end the wait early.
-        await self._client.command(f"CB {output}")
-        await program.execute(self._client, label)
-        try:
-            await self._client.wait_output(
-                output, 1, timeout_s=timeout_s, label=label, message=message
-            )
-        except GalilWaitTimeout:
-            # A program that did not finish must not keep driving the axes.
-            await program.halt(self._client)
-            await self._client.command("ST")
-            raise
+    def describe(self, record: qr.DataRecord) -> str:
+        fingers = ", ".join(f"{a} {_mm(record.axis(a).motor_position, a):.1f} mm" for a in FINGERS)
+        rotation = _mm(record.axis(ROTATION_AXIS).motor_position, ROTATION_AXIS)
+        touching = [a for a in FINGERS if record.input(TACTILE[a]) == 0]
+        contact = ", ".join(touching) if touching else "none"
+        return f"fingers {fingers}, rotation {rotation:.1f} deg, tactile contact on {contact}"
 
 
 def finger_count(config: FingerConfig) -> int:

@@ -67,3 +67,34 @@ class GalilWaitTimeout(GalilError):
         self.what = what
         self.timeout_s = timeout_s
         self.label = label
+
+
+class GalilMotionUnknown(GalilConnectionError):
+    """The link failed (lost, or a reply never came) after a motion program was started
+    or while waiting for it to finish: whether it ran to the end is unknown.
+
+    The device keeps the program as in flight; before anything else is sent, the state is
+    read back (`GalilDevice.settle_motion`) to confirm the motion finished or to stop for
+    the operator. The motion itself is never re-sent automatically.
+    """
+
+    def __init__(self, controller: str, label: str, command: str, cause: GalilError) -> None:
+        detail = str(cause).removeprefix(f"{controller}: ")
+        super().__init__(controller, f"{label} outcome unknown: {detail}")
+        self.command = command
+        self.outcome_unknown = True
+        self.label = label
+        self.cause = cause
+
+
+class GalilMotionUnconfirmed(GalilError):
+    """After a lost link, the state read back does not show the motion finished."""
+
+    def __init__(self, controller: str, label: str, state: str) -> None:
+        super().__init__(
+            controller,
+            f"{label} did not report completion after the connection was lost ({state}); "
+            "it was not re-sent",
+        )
+        self.label = label
+        self.state = state

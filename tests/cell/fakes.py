@@ -246,6 +246,8 @@ class FakeFixture:
 
 class FakeCamera:
     name = "camera"
+    level = 96
+    """Grey level of every frame: the supervisor holds on black frames."""
 
     def __init__(self) -> None:
         self.connected = False
@@ -260,7 +262,7 @@ class FakeCamera:
         self.connected = False
 
     async def grab(self) -> Frame:
-        return Frame(np.zeros((48, 64, 3), np.uint8), 0.0, INTRINSICS)
+        return Frame(np.full((48, 64, 3), self.level, np.uint8), 0.0, INTRINSICS)
 
     async def intrinsics(self) -> Intrinsics:
         return INTRINSICS

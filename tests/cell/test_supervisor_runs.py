@@ -186,7 +186,7 @@ async def test_lost_arm_suspends_and_resumes_by_itself(cell: Cell) -> None:
         job_id = await start_job(cell)
         await submit(cell, job_id, sub)
         suspended = await wait_event(sub, state_is(job_id, "Suspended"), within_s=60)
-        assert "arm connection lost" in suspended.data["reason"]
+        assert "arm: connection lost" in suspended.data["reason"]
         back = await wait_event(sub, state_is(job_id, "Unsuspending"))
         assert back.data["actor"] == "supervisor"
         await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
