@@ -1,0 +1,54 @@
+"""The soak's CI variant: a few jobs in a row in one service, polled by 20 REST clients.
+
+bench/soak.py is the full soak (20 assemblies, figures in the README). Here: RUNS runs,
+each with a fresh emulated cell and seed, each job aborted once its first operation is done
+(fixing the shaft: search, locate, grasp, transfer, clamp, verify - every device, vision,
+the planner and the store at work, without waiting for the whole assembly, which is not
+reliable in the emulated cell yet). Strict on leaks: asyncio tasks, sockets and file
+descriptors after every run no more than after the first, threads only inside the pools'
+sizes, RSS bounded. The assembly to the end is the separate test marked xfail.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+from rich.console import Console
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
+from soak import SoakSettings, soak_service
+
+pytestmark = [pytest.mark.slow, pytest.mark.timeout(2400)]
+
+RUNS = 3
+FIRST_SEED = 2
+"""Seeds 2-4: the shaft is graspable where it lies (seed 1 asks the operator to move it)."""
+CLIENTS = 20
+
+
+async def test_jobs_in_a_row_leak_nothing(tmp_path: Path) -> None:
+    settings = SoakSettings(
+        runs=RUNS, first_seed=FIRST_SEED, clients=CLIENTS, stop_after=1, run_timeout_s=600.0
+    )
+    results, verdict = await soak_service(settings, tmp_path, Console(quiet=True))
+    states = [(r.seed, r.state, r.operations_done, r.reason) for r in results]
+    assert all(r.operations_done >= 1 for r in results), states
+    assert all(r.state == "Aborted" for r in results), states
+    assert verdict.leaks == [], verdict.leaks
+    assert verdict.rss_ok, [r.resources.rss_mb for r in results]
+    assert verdict.rest_errors == 0
+    assert verdict.rest_requests > 0
+
+
+@pytest.mark.xfail(
+    reason="assembly completion in the emulated cell is not reliable yet (gear mounting): "
+    "see tests/cell/test_e2e_sim.py",
+    strict=False,
+)
+async def test_assemblies_in_a_row_complete(tmp_path: Path) -> None:
+    settings = SoakSettings(runs=2, first_seed=FIRST_SEED, clients=CLIENTS, run_timeout_s=900.0)
+    results, verdict = await soak_service(settings, tmp_path, Console(quiet=True))
+    assert verdict.completed == len(results), [(r.seed, r.state, r.reason) for r in results]
+    assert verdict.leaks == [], verdict.leaks
