@@ -3,6 +3,8 @@
     .venv/bin/python bench/vision_bench.py [--n 100] [--seed 1] [--json]
 
 N seeded random placements per part in the POS1 subregion, rendered by sim.camera (640x480),
+`shaft_hole` a lying shaft rolled at random so the cross-hole's dark openings show anywhere
+from its sides to its top (on the outline in between),
 in three variants (nominal; sensor noise sigma 4 + blur 0.8 px; a light change: other light
 direction and 0.6x exposure). Prints detection rate, wrong classifications, position error in
 the robot frame, yaw error, the standing shaft's triangulation, the pin-hole angle and the
@@ -43,7 +45,7 @@ VARIANTS: dict[str, tuple[Lighting, SensorEffects]] = {
     "noise": (Lighting(), SensorEffects(noise_sigma=4.0, blur_sigma_px=0.8)),
     "light": (Lighting(direction=(0.5, -0.3, 0.8), gain=0.6), SensorEffects()),
 }
-CASES = ("shaft", "small_gear", "big_gear", "standing", "pin_hole", "pin_hole_2")
+CASES = ("shaft", "small_gear", "big_gear", "standing", "pin_hole", "pin_hole_2", "shaft_hole")
 POS1_CAMERA = transform((421.0, 0.0, 477.0), np.diag([-1.0, 1.0, -1.0]))
 FIXTURE_XY = (330.0, 380.0)
 FIXTURE_Z = 150.0
@@ -88,6 +90,9 @@ class Bench:
         self.client = p.connect(p.DIRECT)
         add_table(self.client)
         self.rng = np.random.default_rng(seed)
+        # the hole case draws from its own stream, so the other cases' placements stay those
+        # of the runs before it was added (their figures compare side by side)
+        self.hole_rng = np.random.default_rng([seed, 1])
         self.models = models
         self.gears = GearDetector(models, settings.gear)
         self.shaft = ShaftDetector(models, settings.shaft)
@@ -96,10 +101,11 @@ class Bench:
         sub = load_layout().search_poses["POS1"].subregion
         self.centre, self.half = sub.centre_mm, (sub.size_mm[0] / 2, sub.size_mm[1] / 2)
 
-    def _xy(self, margin: float) -> tuple[float, float]:
+    def _xy(self, margin: float, rng: np.random.Generator | None = None) -> tuple[float, float]:
+        r = rng or self.rng
         return (
-            float(self.centre[0] + self.rng.uniform(-self.half[0] + margin, self.half[0] - margin)),
-            float(self.centre[1] + self.rng.uniform(-self.half[1] + margin, self.half[1] - margin)),
+            float(self.centre[0] + r.uniform(-self.half[0] + margin, self.half[0] - margin)),
+            float(self.centre[1] + r.uniform(-self.half[1] + margin, self.half[1] - margin)),
         )
 
     def _clear(self, part: PlacedPart) -> None:
@@ -109,9 +115,16 @@ class Bench:
     def trial(self, case: str, camera: SimCamera, tally: Tally) -> None:
         tally.trials += 1
         k = camera.intrinsics
-        if case == "shaft":
-            x, y = self._xy(60.0)
-            part = add_shaft(self.client, x, y, float(self.rng.uniform(0, 360)), models=self.models)
+        if case in ("shaft", "shaft_hole"):
+            if case == "shaft":
+                x, y = self._xy(60.0)
+                part = add_shaft(
+                    self.client, x, y, float(self.rng.uniform(0, 360)), models=self.models
+                )
+            else:
+                x, y = self._xy(60.0, self.hole_rng)
+                yaw, tilt = (float(v) for v in self.hole_rng.uniform((0, 0), (360, 90)))
+                part = add_shaft(self.client, x, y, yaw, hole_axis_deg=tilt, models=self.models)
             img = camera.render(POS1_CAMERA).bgr
             rep, ms = timed(lambda: self.shaft.detect(img, k, POS1_CAMERA, draw=False))
             tally.ms.append(ms)

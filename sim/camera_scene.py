@@ -118,7 +118,8 @@ def add_shaft(
     """A shaft lying (axis from base to tip along `yaw_deg`) or standing on its base at z_mm.
 
     The reference point is the axis' mid-length point projected on the table; for a standing
-    shaft `hole_axis_deg` is the yaw of the cross-hole's axis."""
+    shaft `hole_axis_deg` is the yaw of the cross-hole's axis, for a lying one its tilt from
+    the table (0: across the shaft, the openings on its sides; 90: one opening on top)."""
     m = models or load_part_models()
     s = m.shaft
     yaw = math.radians(yaw_deg)
@@ -135,7 +136,8 @@ def add_shaft(
         mid = np.array([x_mm, y_mm, z_mm + mid_height])
         foot = mid - axis * s.length / 2
         side = np.array([-math.sin(yaw), math.cos(yaw), 0.0])
-        hole_dir = side
+        roll = math.radians(hole_axis_deg)
+        hole_dir = math.cos(roll) * side + math.sin(roll) * np.cross(axis, side)
     rot = _axis_rotation(axis)
     bodies = [
         _body(

@@ -152,20 +152,31 @@ def _metric_fit(
     intrinsics: Intrinsics,
     base_from_camera: F64,
     hyp: _Hypothesis,
+    outlier_mm: float,
 ) -> tuple[float, float, float, float]:
     """Centre x, y, radius (mm) and RMS residual of the rim in the base frame.
 
     Each edge point is either on the top rim or, on the side facing the camera's nadir where
     the side wall shows, possibly on the bottom rim: it is back-projected onto both planes
-    and assigned to the one that fits the current circle better."""
+    and assigned to the one that fits the current circle better. Points off the circle by
+    more than `outlier_mm` and three robust sigmas (the edges of what touches the rim: the
+    fixture's jaws round a gear on the shaft, a neighbour) are then left out."""
     top = pixels_to_plane(intrinsics, base_from_camera, rim_px, hyp.top_z)[:, :2]
     bottom = pixels_to_plane(intrinsics, base_from_camera, rim_px, hyp.bottom_z)[:, :2]
     x, y, r, rms = fit_circle(top)
-    for _ in range(3):
+    keep = np.ones(top.shape[0], dtype=bool)
+    for i in range(6):
         c = np.array([x, y])
         r_top = np.abs(np.linalg.norm(top - c, axis=1) - r)
         r_bot = np.abs(np.linalg.norm(bottom - c, axis=1) - r)
-        pts = np.where((r_bot < r_top)[:, None], bottom, top)
+        if i >= 3:
+            res = np.minimum(r_top, r_bot)
+            sigma = 1.4826 * float(np.median(res))
+            inliers = res < max(outlier_mm, 3 * sigma)
+            if np.count_nonzero(inliers) < max(8, res.size // 2):
+                break
+            keep = inliers
+        pts = np.where((r_bot < r_top)[:, None], bottom, top)[keep]
         x, y, r, rms = fit_circle(pts)
     return x, y, r, rms
 
@@ -213,10 +224,20 @@ def step_contrast(
 class GearDetector:
     """Finds the small and the big gears in a frame taken looking down on the table."""
 
-    def __init__(self, models: PartModels, settings: GearSettings, table_z_mm: float = 0.0):
+    def __init__(
+        self,
+        models: PartModels,
+        settings: GearSettings,
+        table_z_mm: float = 0.0,
+        orientation: str | None = None,
+    ):
+        """`orientation` (step_up, step_down, flat), when known, fixes the height the rim is
+        judged at instead of reading it from the hub's contrast: on the shaft the shaft's
+        own top edge lies near the hub's radius and can pass for the hub's edge."""
         self.models = models
         self.settings = settings
         self.table_z = table_z_mm
+        self.orientation = orientation
 
     def detect(
         self,
@@ -327,10 +348,11 @@ class GearDetector:
             return None
         rim = edges.subpixel(rim, centre)
         hyps = [h for h in _hypotheses(self.models, self.table_z) if h.kind == kind]
-        hyp = hyps[0]
-        x, y, r, rms = _metric_fit(rim, intrinsics, base_from_camera, hyp)
+        known = [h for h in hyps if h.orientation == self.orientation]
+        hyp = (known or hyps)[0]
+        x, y, r, rms = _metric_fit(rim, intrinsics, base_from_camera, hyp, s.rim_outlier_mm)
         contrast = 0.0
-        if kind == "small_gear":
+        if kind == "small_gear" and not known:
             m = hyp.model
             hub_z = self.table_z + m.thickness + m.step_height
             c_uv = project(intrinsics, base_from_camera, [[x, y, hub_z]])[0]
@@ -341,7 +363,7 @@ class GearDetector:
             )
             if contrast < s.step_min_contrast:
                 hyp = hyps[1]
-                x, y, r, rms = _metric_fit(rim, intrinsics, base_from_camera, hyp)
+                x, y, r, rms = _metric_fit(rim, intrinsics, base_from_camera, hyp, s.rim_outlier_mm)
         if abs(r - hyp.model.radius) > s.radius_tolerance_mm:
             return None
         c_uv = project(intrinsics, base_from_camera, [[x, y, hyp.top_z]])[0]

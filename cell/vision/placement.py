@@ -33,11 +33,12 @@ def check_gear_on_shaft(
     kind: str,
     axis_xy: tuple[float, float],
     gear_bottom_z: float,
+    orientation: str | None = None,
 ) -> PlacementCheck:
-    """Gear `kind` resting with its lowest face at `gear_bottom_z`, centred on `axis_xy`?"""
-    report = GearDetector(models, gear_settings, table_z_mm=gear_bottom_z).detect(
-        image, intrinsics, base_from_camera, draw=False
-    )
+    """Gear `kind` resting with its lowest face at `gear_bottom_z` (the way up the plan put
+    it, `orientation`, when given), centred on `axis_xy`?"""
+    detector = GearDetector(models, gear_settings, gear_bottom_z, orientation)
+    report = detector.detect(image, intrinsics, base_from_camera, draw=False)
     gears = [g for g in report.items if g.kind == kind]
     if not gears:
         return PlacementCheck(False, math.inf, (math.nan, math.nan), f"no {kind} seen", 0.0)

@@ -113,7 +113,13 @@ class VisionService:
         )
 
     async def check_gear(
-        self, frame: Frame, camera: F64, kind: str, axis_xy: tuple[float, float], bottom_z: float
+        self,
+        frame: Frame,
+        camera: F64,
+        kind: str,
+        axis_xy: tuple[float, float],
+        bottom_z: float,
+        orientation: str | None = None,
     ) -> PlacementCheck:
         return await self._run(
             check_gear_on_shaft,
@@ -126,6 +132,7 @@ class VisionService:
             kind,
             axis_xy,
             bottom_z,
+            orientation,
         )
 
     async def check_pin(

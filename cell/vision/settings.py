@@ -23,6 +23,11 @@ class ShaftMethod(StrEnum):
     SEGMENTATION = "segmentation"
 
 
+class Polarity(StrEnum):
+    BRIGHTER = "brighter"
+    EITHER = "either"
+
+
 class CameraMountSettings(_Strict):
     """Where the camera sits in the tool (flange) frame; a hand-eye calibration replaces it."""
 
@@ -80,6 +85,12 @@ class GearSettings(_Strict):
     refine_band_px: float = Field(
         default=4.0, gt=0, description="Edge points this close to the Hough circle are fitted."
     )
+    rim_outlier_mm: float = Field(
+        default=0.5,
+        gt=0,
+        description="Rim fit: edge points farther than this (and three robust sigmas) from "
+        "the fitted circle are left out and the circle refitted (a jaw's edge at the rim).",
+    )
     min_edge_coverage: float = Field(
         default=0.5, gt=0, le=1, description="Fraction of the rim with edge points to accept."
     )
@@ -100,6 +111,12 @@ class ShaftSettings(_Strict):
     diff_threshold: float = Field(
         default=30.0, gt=0, description="Background subtraction: grey-level difference."
     )
+    polarity: Polarity = Field(
+        default=Polarity.BRIGHTER,
+        description="Segmentation: 'brighter' takes as part only what is brighter than the "
+        "table (metal parts on the cell's dark table; the fixture's dark housing, the painted "
+        "subregion outlines and the parts' dark holes stay out), 'either' any difference.",
+    )
     table_contrast: float = Field(
         default=0.3,
         gt=0,
@@ -108,6 +125,21 @@ class ShaftSettings(_Strict):
     )
     min_contrast_grey: float = Field(
         default=12.0, gt=0, description="Segmentation: and by at least this many grey levels."
+    )
+    edge_contrast_fraction: float = Field(
+        default=0.5,
+        gt=0,
+        le=1,
+        description="Segmentation: pixels with this fraction of the contrast still count as "
+        "part where they touch a pixel with the full contrast (hysteresis), so a cylinder's "
+        "sides shaded toward the table's grey stay in the silhouette; 1 turns it off.",
+    )
+    hole_speck_mm2: float = Field(
+        default=40.0,
+        ge=0,
+        description="Segmentation ('brighter'): a dark speck up to this area (on the table) that "
+        "touches a part is taken as part of it, a hole's opening (the 5 mm cross-hole: 20 mm2); "
+        "the fixture's housing and the painted outlines are far larger; 0 turns it off.",
     )
     min_area_mm2: float = Field(
         default=600.0, gt=0, description="Regions smaller than this (on the table) are noise."

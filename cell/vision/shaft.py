@@ -2,8 +2,11 @@
 
 Two ways to find the region: the original cell's background subtraction (against the
 subregion's empty-table image; a light change since that image breaks it), and a
-segmentation that needs no background (Otsu on grey: the minority class is the parts), which
-follows a global light change because its threshold comes from the frame itself.
+segmentation that needs no background (brighter than the table's grey, the frame's
+histogram mode, with hysteresis so the shaded sides stay in), which follows a global light
+change because its threshold comes from the frame itself. The dark specks touching a part
+(a hole's opening) are taken in, and each region's holes are filled, so a hole opening,
+inside the silhouette or on its outline, does not move the fit.
 
 The region's centroid and major axis are not the shaft's axis: the wide base pulls the
 centroid, and the parts stand 10-40 mm proud of the table, so perspective shifts them. The
@@ -26,7 +29,7 @@ from cell.vision import overlay
 from cell.vision.geometry import F64, image_direction_to_yaw, pixels_to_plane, project
 from cell.vision.parts import PartModels
 from cell.vision.results import Report, ShaftDetection
-from cell.vision.settings import ShaftMethod, ShaftSettings, odd_kernel
+from cell.vision.settings import Polarity, ShaftMethod, ShaftSettings, odd_kernel
 from drivers.devices.interfaces import Intrinsics
 
 _RAW = ("m00", "m10", "m01", "m20", "m11", "m02")
@@ -112,6 +115,54 @@ class ShaftModel2D:
         return {k: ma[k] + mb[k] - (mi[k] if mi else 0.0) for k in _RAW}
 
 
+def _hysteresis(diff: npt.NDArray[np.uint8], strong: float, weak: float) -> npt.NDArray[np.uint8]:
+    """Pixels above `weak` connected to a pixel above `strong`: a metal cylinder's sides
+    turn away from the light and shade down to near the table's grey, so a single threshold
+    eats into the silhouette where the part is darkest (a lying shaft's tip)."""
+    _, hi = cv2.threshold(diff, strong, 255, cv2.THRESH_BINARY)
+    _, lo = cv2.threshold(diff, min(weak, strong), 255, cv2.THRESH_BINARY)
+    n, raw = cv2.connectedComponents(lo, connectivity=8)
+    labels = np.asarray(raw, dtype=np.int32)
+    keep = np.where(np.bincount(labels[hi > 0], minlength=n) > 0, 255, 0).astype(np.uint8)
+    keep[0] = 0
+    if n > 256:
+        return np.asarray(np.take(keep, labels), dtype=np.uint8)
+    # a table lookup on 8-bit labels is several times faster than numpy's gather
+    lut = np.zeros(256, dtype=np.uint8)
+    lut[:n] = keep
+    return np.asarray(cv2.LUT(cv2.convertScaleAbs(labels), lut), dtype=np.uint8)
+
+
+def _with_dark_specks(
+    fg: npt.NDArray[np.uint8], darkness: npt.NDArray[np.uint8], level: float, max_px: float
+) -> npt.NDArray[np.uint8]:
+    """`fg` plus the dark blobs (darker than the table by `level`) of up to `max_px` pixels
+    that touch it. Only the window round the dark pixels next to `fg` is labelled; a blob
+    reaching the window's edge is larger than a speck."""
+    _, dark = cv2.threshold(darkness, level, 255, cv2.THRESH_BINARY)
+    near = cv2.dilate(fg, np.ones((3, 3), dtype=np.uint8))
+    seeds = np.asarray(cv2.bitwise_and(dark, near), dtype=np.uint8)
+    if not seeds.any():
+        return fg
+    x, y, w, h = cv2.boundingRect(seeds)
+    pad = math.ceil(math.sqrt(max_px)) + 2
+    x0, y0 = max(0, x - pad), max(0, y - pad)
+    x1, y1 = min(fg.shape[1], x + w + pad), min(fg.shape[0], y + h + pad)
+    window = np.ascontiguousarray(dark[y0:y1, x0:x1], dtype=np.uint8)
+    n, raw, stats, _ = cv2.connectedComponentsWithStats(window, connectivity=8)
+    labels = np.asarray(raw, dtype=np.int32)
+    touching = np.bincount(labels[seeds[y0:y1, x0:x1] > 0], minlength=n) > 0
+    left, top = stats[:, cv2.CC_STAT_LEFT], stats[:, cv2.CC_STAT_TOP]
+    right = left + stats[:, cv2.CC_STAT_WIDTH]
+    bottom = top + stats[:, cv2.CC_STAT_HEIGHT]
+    inside = (left > 0) & (top > 0) & (right < x1 - x0) & (bottom < y1 - y0)
+    keep = touching & inside & (stats[:, cv2.CC_STAT_AREA] <= max_px)
+    keep[0] = False
+    out = fg.copy()
+    out[y0:y1, x0:x1][keep[labels]] = 255
+    return out
+
+
 def _grey(image: npt.NDArray[np.uint8]) -> npt.NDArray[np.uint8]:
     if image.ndim == 3:
         return np.asarray(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY), dtype=np.uint8)
@@ -125,13 +176,18 @@ class ShaftDetector:
         self.table_z = table_z_mm
 
     def mask(
-        self, image: npt.NDArray[np.uint8], background: npt.NDArray[np.uint8] | None = None
+        self,
+        image: npt.NDArray[np.uint8],
+        background: npt.NDArray[np.uint8] | None = None,
+        mm_per_px: float | None = None,
     ) -> npt.NDArray[np.uint8]:
-        """Foreground (parts) mask by the configured method."""
+        """Foreground (parts) mask by the configured method; with the scale on the table
+        (`mm_per_px`), dark specks touching a part are taken in (see `_segment`)."""
         s = self.settings
         grey = _grey(image)
         if s.method == ShaftMethod.SEGMENTATION:
-            return self._segment(grey)
+            speck_px = 0.0 if mm_per_px is None else s.hole_speck_mm2 / mm_per_px**2
+            return self._segment(grey, speck_px=speck_px)
         if background is None:
             raise ValueError("the background method needs the subregion's background image")
         if background.shape[:2] != image.shape[:2]:
@@ -140,15 +196,36 @@ class ShaftDetector:
         _, fg = cv2.threshold(diff, s.diff_threshold, 255, cv2.THRESH_BINARY)
         return self._clean(np.asarray(fg, dtype=np.uint8))
 
-    def _segment(self, grey: npt.NDArray[np.uint8]) -> npt.NDArray[np.uint8]:
+    def _table(
+        self, grey: npt.NDArray[np.uint8]
+    ) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.uint8], float]:
+        """The median-filtered frame, the table's grey as an image, the contrast level."""
         s = self.settings
-        blur = cv2.medianBlur(grey, 3)
+        blur = np.asarray(cv2.medianBlur(grey, 3), dtype=np.uint8)
         # the table fills most of the view: its grey is the histogram's mode
         table = float(np.argmax(np.bincount(blur[::4, ::4].ravel(), minlength=256)))
         level = max(s.table_contrast * table, s.min_contrast_grey)
-        diff = cv2.absdiff(blur, np.full_like(blur, round(table)))
-        _, fg = cv2.threshold(diff, level, 255, cv2.THRESH_BINARY)
-        return self._clean(np.asarray(fg, dtype=np.uint8))
+        return blur, np.full_like(blur, round(table)), level
+
+    def _segment(
+        self, grey: npt.NDArray[np.uint8], shaded_sides: bool = True, speck_px: float = 0.0
+    ) -> npt.NDArray[np.uint8]:
+        """Parts brighter than the table (or differing from it, by `polarity`), with their
+        shaded sides (hysteresis); with 'brighter', the dark specks up to `speck_px` that
+        touch a part are taken in: a hole's opening on the part, dark as no light gets in,
+        where the fixture's housing and the table's painted outlines are much larger."""
+        s = self.settings
+        blur, flat, level = self._table(grey)
+        # Brighter only: what is darker than the table (the fixture's housing, the painted
+        # outlines, a shadow) is not a part and must not merge with one it touches.
+        op = cv2.subtract if s.polarity == Polarity.BRIGHTER else cv2.absdiff
+        diff = np.asarray(op(blur, flat), dtype=np.uint8)
+        weak = s.edge_contrast_fraction * level if shaded_sides else level
+        fg = _hysteresis(diff, level, weak)
+        if speck_px > 0 and s.polarity == Polarity.BRIGHTER:
+            darkness = np.asarray(cv2.subtract(flat, blur), dtype=np.uint8)
+            fg = _with_dark_specks(fg, darkness, level, speck_px)
+        return self._clean(fg)
 
     def _clean(self, fg: npt.NDArray[np.uint8]) -> npt.NDArray[np.uint8]:
         k = odd_kernel(self.settings.morph_kernel_px, fg.shape[1])
@@ -158,9 +235,13 @@ class ShaftDetector:
 
     def contours(self, image: npt.NDArray[np.uint8]) -> list[npt.NDArray[np.int32]]:
         """Outer contours of the parts in a frame, by segmentation (needs no background);
-        specks under a tenth of the smallest part's area are left out."""
+        specks under a tenth of the smallest part's area are left out. Without the shaded
+        sides: these outlines are for an upright shaft's top rim, whose face is lit, and
+        under sensor noise the weak threshold only roughens it."""
         found, _ = cv2.findContours(
-            self._segment(_grey(image)), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE
+            self._segment(_grey(image), shaded_sides=False),
+            cv2.RETR_EXTERNAL,
+            cv2.CHAIN_APPROX_NONE,
         )
         min_px = 0.1 * self.settings.min_area_mm2 * (image.shape[1] / 640.0) ** 2
         return [np.asarray(c, dtype=np.int32) for c in found if cv2.contourArea(c) >= min_px]
@@ -209,10 +290,10 @@ class ShaftDetector:
         t0 = time.perf_counter()
         s = self.settings
         model = ShaftModel2D(self.models, intrinsics, base_from_camera, self.table_z)
-        fg = self.mask(image, background)
-        grey = _grey(image)
         depth = base_from_camera[2, 3] - model.mid_height
         mm_per_px = depth / intrinsics.fx
+        fg = self.mask(image, background, mm_per_px)
+        grey = _grey(image)
         found: list[ShaftDetection] = []
         for region in self.regions(fg, s.min_area_mm2 / mm_per_px**2):
             det = self._lying(region, model, intrinsics, base_from_camera)

@@ -43,20 +43,31 @@ def shaft_robot(d: ShaftDims, name: str = "shaft") -> Robot:
     link.solid(
         Cylinder(d.base_diameter / 2, d.base_height, xyz_mm=(0, 0, d.base_height / 2)), SHAFT_RGBA
     )
+    # Collision: the body cut by the channel. Visual: one round body with the openings as
+    # dark discs (no light gets into a 5 mm hole), as a camera sees a real shaft; pieces
+    # would each be shaded as a short cylinder and show false edges.
     low = z_hole - hole_half - d.base_height
-    link.solid(Cylinder(r, low, xyz_mm=(0, 0, d.base_height + low / 2)), SHAFT_RGBA)
+    link.collision.append(Cylinder(r, low, xyz_mm=(0, 0, d.base_height + low / 2)))
     high = d.length - (z_hole + hole_half)
-    link.solid(Cylinder(r, high, xyz_mm=(0, 0, d.length - high / 2)), SHAFT_RGBA)
+    link.collision.append(Cylinder(r, high, xyz_mm=(0, 0, d.length - high / 2)))
     # Beside the channel: the circle's parts with |y| > hole_half, as two boxes each side
     # whose outer corners lie on the circle (nothing may stand out of the shaft's radius).
     y_split = (hole_half + r) / 2 + (r - hole_half) / 8
     for y0, y1 in ((hole_half, y_split), (y_split, r - (r - hole_half) / 6)):
         half_x = math.sqrt(r**2 - y1**2)
         for sign in (1.0, -1.0):
-            link.solid(
-                Box((2 * half_x, y1 - y0, 2 * hole_half), xyz_mm=(0, sign * (y0 + y1) / 2, z_hole)),
-                SHAFT_RGBA,
+            link.collision.append(
+                Box((2 * half_x, y1 - y0, 2 * hole_half), xyz_mm=(0, sign * (y0 + y1) / 2, z_hole))
             )
+    body = d.length - d.base_height
+    link.visual.append((Cylinder(r, body, xyz_mm=(0, 0, d.base_height + body / 2)), SHAFT_RGBA))
+    for sign in (1.0, -1.0):
+        link.visual.append(
+            (
+                Cylinder(hole_half, MARK_MM, xyz_mm=(sign * r, 0.0, z_hole), rpy_deg=(0, 90, 0)),
+                HOLE_RGBA,
+            )
+        )
     return Robot(name, links=[link])
 
 

@@ -103,3 +103,25 @@ def test_background_method_needs_a_background(
     with pytest.raises(ValueError, match="background"):
         det.detect(camera.render(pos1).bgr, camera.intrinsics, pos1)
     assert project(camera.intrinsics, pos1, [[421.0, 0.0, 0.0]]).shape == (1, 2)
+
+
+@pytest.mark.parametrize("hole_tilt_deg", [40.0, 50.0])
+@pytest.mark.parametrize("placement", [(480.0, -40.0, 35.0), (450.0, 20.0, 120.0)])
+def test_cross_hole_opening_on_the_outline(
+    client: int,
+    camera: SimCamera,
+    models: PartModels,
+    pos1: F64,
+    placement: tuple[float, float, float],
+    hole_tilt_deg: float,
+) -> None:
+    """Rolled so the hole's dark opening sits on the silhouette's edge: left out of a
+    'brighter' segmentation it bites a notch out of the region (0.7-0.8 mm off along the
+    axis); taken in as a dark speck touching the part, it does not."""
+    add_shaft(client, *placement, hole_axis_deg=hole_tilt_deg)
+    found = (
+        ShaftDetector(models, ShaftSettings())
+        .detect(camera.render(pos1).bgr, camera.intrinsics, pos1)
+        .items
+    )
+    _assert_found(found, [placement], 0.6)
