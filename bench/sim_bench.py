@@ -3,7 +3,9 @@ camera frames, and the time per rendered frame at 320x240 and 640x480, in one ru
 
     .venv/bin/python bench/sim_bench.py [--seconds 10] [--json]
 
-Targets (issue 4): >= 20x real time without rendering; <= 150 ms per 640x480 frame.
+Targets (issue 4): >= 20x real time without rendering; <= 150 ms per 640x480 frame. The
+speed is also given per CPU second of this process: on a shared machine the wall-clock
+figure falls with the load, the CPU figure is what an idle core would give.
 """
 
 from __future__ import annotations
@@ -32,8 +34,11 @@ def _engine() -> SimEngine:
     return SimEngine(SimSettings(), load_layout(), load_part_dims(), builtin_scenario("plain"), 1)
 
 
-async def _arm_motion_speed(seconds: float, frame_every_s: float | None) -> tuple[float, int]:
-    """Sim s per wall s while the arm shuttles between two poses; frames rendered meanwhile."""
+async def _arm_motion_speed(
+    seconds: float, frame_every_s: float | None
+) -> tuple[float, float, int]:
+    """Sim s per wall s and per CPU s while the arm shuttles between two poses; frames
+    rendered meanwhile."""
     engine = _engine()
     camera = SimCamera(engine.world.client, camera_intrinsics(640, 480))
     frames = 0
@@ -47,7 +52,7 @@ async def _arm_motion_speed(seconds: float, frame_every_s: float | None) -> tupl
 
         task = asyncio.create_task(shuttle())
         next_frame = engine.now
-        start_wall, start_sim = time.perf_counter(), engine.now
+        start_wall, start_cpu, start_sim = time.perf_counter(), time.process_time(), engine.now
         while engine.now - start_sim < seconds:
             engine.step()
             if frame_every_s is not None and engine.now >= next_frame:
@@ -57,8 +62,10 @@ async def _arm_motion_speed(seconds: float, frame_every_s: float | None) -> tupl
             if engine.steps % engine.settings.physics.max_steps_per_yield == 0:
                 await asyncio.sleep(0)
         wall = time.perf_counter() - start_wall
+        cpu = time.process_time() - start_cpu
         task.cancel()
-        return (engine.now - start_sim) / wall, frames
+        sim = engine.now - start_sim
+        return sim / wall, sim / cpu, frames
     finally:
         engine.close()
 
@@ -85,13 +92,15 @@ def main() -> None:
     args = parser.parse_args()
     structlog.configure(wrapper_class=structlog.make_filtering_bound_logger(logging.WARNING))
 
-    bare, _ = asyncio.run(_arm_motion_speed(args.seconds, None))
-    with_frames, frames = asyncio.run(_arm_motion_speed(args.seconds, 0.5))
+    bare, bare_cpu, _ = asyncio.run(_arm_motion_speed(args.seconds, None))
+    with_frames, with_frames_cpu, frames = asyncio.run(_arm_motion_speed(args.seconds, 0.5))
     small = _frame_ms(320, 240, args.frames)
     large = _frame_ms(640, 480, args.frames)
     figures = {
         "sim_speed_x_no_frames": round(bare, 2),
+        "sim_speed_x_per_cpu_s_no_frames": round(bare_cpu, 2),
         "sim_speed_x_with_frames_2hz_640x480": round(with_frames, 2),
+        "sim_speed_x_per_cpu_s_with_frames_2hz_640x480": round(with_frames_cpu, 2),
         "frames_rendered": frames,
         "frame_ms_320x240": round(small, 1),
         "frame_ms_640x480": round(large, 1),
@@ -108,7 +117,9 @@ def main() -> None:
             f">= {TARGET_SPEED:.0f}x",
             bare >= TARGET_SPEED,
         ),
+        ("  per CPU second", f"{bare_cpu:.1f}x", "-", True),
         ("arm motion, 640x480 frame every 0.5 s", f"{with_frames:.1f}x real time", "-", True),
+        ("  per CPU second", f"{with_frames_cpu:.1f}x", "-", True),
         ("frame 320x240", f"{small:.1f} ms", "-", True),
         (
             "frame 640x480",

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
@@ -38,6 +38,12 @@ class _Segment:
     start: npt.NDArray[np.float64]
     end: npt.NDArray[np.float64]
     duration: float
+    velocity: npt.NDArray[np.float64] = field(init=False)
+    """deg/s along the segment (zero for an empty one)."""
+
+    def __post_init__(self) -> None:
+        delta = self.end - self.start
+        self.velocity = delta / self.duration if self.duration > 0.0 else np.zeros_like(delta)
 
 
 class _Trajectory:
@@ -57,9 +63,7 @@ class _Trajectory:
             last = self.segments[-1]
             return last.end, np.zeros(6)
         seg = self.segments[self.index]
-        s = self.t / seg.duration
-        velocity = (seg.end - seg.start) / seg.duration
-        return seg.start + (seg.end - seg.start) * s, velocity
+        return seg.start + seg.velocity * self.t, seg.velocity
 
     @property
     def finished(self) -> bool:
@@ -91,6 +95,8 @@ class PybulletArm:
         self._clock = clock
         self._settings = settings
         self._indices = [world.robot_joints[name] for name in ARM_JOINTS]
+        self._forces = [_FORCE] * len(self._indices)
+        self._motor_qd: list[float] | None = None
         self._q = np.array(irb140.check_joint_limits(home), dtype=np.float64)
         self._qd = np.zeros(6)
         self._trajectory: _Trajectory | None = None
@@ -214,14 +220,27 @@ class PybulletArm:
         self._apply()
 
     def _apply(self) -> None:
+        # One call for the six joints: every reset call recomputes the whole multibody's
+        # kinematics, so per-joint resets cost six times as much. The joints are reset every
+        # step (nothing a part does moves the arm off its path); the velocity motors keep
+        # their settings, so they are set only when the velocities change.
         c, body = self._world.client, self._world.robot
-        for index, q, qd in zip(self._indices, self._q, self._qd, strict=True):
-            p.resetJointState(body, index, math.radians(q), math.radians(qd), physicsClientId=c)
-            p.setJointMotorControl2(
+        q = np.radians(self._q).tolist()
+        qd = np.radians(self._qd).tolist()
+        p.resetJointStatesMultiDof(
+            body,
+            self._indices,
+            [[v] for v in q],
+            targetVelocities=[[v] for v in qd],
+            physicsClientId=c,
+        )
+        if qd != self._motor_qd:
+            p.setJointMotorControlArray(
                 body,
-                index,
+                self._indices,
                 p.VELOCITY_CONTROL,
-                targetVelocity=math.radians(qd),
-                force=_FORCE,
+                targetVelocities=qd,
+                forces=self._forces,
                 physicsClientId=c,
             )
+            self._motor_qd = qd

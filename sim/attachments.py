@@ -6,6 +6,7 @@ holds; this registry is what the ground truth reports as "attached to".
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import pybullet as p
@@ -107,14 +108,18 @@ class Attachments:
         }
 
 
-def contact_forces(world: World, body: int, link: int) -> dict[int, float]:
-    """Summed normal force (N) on one link, per other body touching it."""
-    forces: dict[int, float] = {}
-    for contact in p.getContactPoints(bodyA=body, linkIndexA=link, physicsClientId=world.client):
+def contact_forces(world: World, body: int, links: Iterable[int]) -> dict[int, dict[int, float]]:
+    """Summed normal force (N) on each of `links`, per other body touching it.
+
+    One contact query for the whole body (a query per link cost as much each).
+    """
+    forces: dict[int, dict[int, float]] = {link: {} for link in links}
+    for contact in p.getContactPoints(bodyA=body, physicsClientId=world.client):
+        on_link = forces.get(int(contact[3]))
         other = int(contact[2])
-        if other == body:
+        if on_link is None or other == body:
             continue
-        forces[other] = forces.get(other, 0.0) + float(contact[9])
+        on_link[other] = on_link.get(other, 0.0) + float(contact[9])
     return forces
 
 

@@ -45,6 +45,11 @@ class SimClock:
                     pending.append((predicate, fut))
             self._conditions = pending
 
+    @property
+    def awaited(self) -> bool:
+        """Someone waits for sim time to pass (a motion, a settle, a test's condition)."""
+        return bool(self._timers) or bool(self._conditions)
+
     async def sleep_until(self, t: float) -> None:
         if t <= self._now:
             return

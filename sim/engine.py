@@ -5,7 +5,8 @@ the plants), the plants drive their joints, the arm takes its trajectory's next 
 PyBullet steps, then the plants read encoders and contacts (grasp, clamp) and the assembly
 rules look at what now rests where. Only then does the clock advance, waking whatever
 awaited this moment. `run` paces the steps against the wall clock by the speed factor, or
-as fast as the machine allows ("max"), yielding to the servers between batches.
+as fast as the machine allows ("max") while anything awaits sim time and at real time
+while nothing does, yielding to the servers between batches.
 """
 
 from __future__ import annotations
@@ -37,6 +38,11 @@ _PACE_SLEEP_S = 0.002
 
 class Ticker(Protocol):
     def tick(self, dt: float) -> None: ...
+
+    @property
+    def busy(self) -> bool:
+        """Something in it needs sim time to pass (a program, a move, a waiting command)."""
+        ...
 
 
 class SimEngine:
@@ -116,10 +122,7 @@ class SimEngine:
         batch = self.settings.physics.max_steps_per_yield
         log.info("sim.running", speed=speed, time_step_s=dt)
         if speed == "max":
-            while not stop.is_set():
-                for _ in range(batch):
-                    self.step()
-                await asyncio.sleep(0)
+            await self._run_flat_out(batch, stop)
             return
         if speed <= 0:
             raise ValueError(f"speed must be positive or 'max', got {speed}")
@@ -134,6 +137,34 @@ class SimEngine:
                 await asyncio.sleep(0)
             else:
                 await asyncio.sleep(_PACE_SLEEP_S)
+
+    @property
+    def busy(self) -> bool:
+        return self.arm.moving or self.clock.awaited or any(ticker.busy for ticker in self.tickers)
+
+    async def _run_flat_out(self, batch: int, stop: asyncio.Event) -> None:
+        """As fast as the machine allows while something awaits sim time; otherwise at
+        real time. Host work between commands (vision, planning, a person at the console)
+        then costs the cell its real duration, as on the real cell, instead of being
+        multiplied by however fast the physics happens to run."""
+        dt = self.world.dt
+        paced_from: tuple[float, float] | None = None
+        while not stop.is_set():
+            if self.busy:
+                paced_from = None
+                for _ in range(batch):
+                    self.step()
+                await asyncio.sleep(0)
+                continue
+            if paced_from is None:
+                paced_from = (time.perf_counter(), self.clock.now)
+            wall0, sim0 = paced_from
+            due = sim0 + (time.perf_counter() - wall0)
+            done = 0
+            while self.clock.now + dt <= due and done < batch and not self.busy:
+                self.step()
+                done += 1
+            await asyncio.sleep(0 if done == batch else _PACE_SLEEP_S)
 
     async def run_for(self, seconds: float) -> None:
         """Step for `seconds` of sim time as fast as possible (tests without servers)."""

@@ -97,15 +97,13 @@ class FixturePlant(ServoPlant):
 
     def step(self, dt: float) -> None:
         w = self._world
-        for servo in self._servos.values():
-            servo.apply(w.client, w.fixture)
+        self._drive(w.client, w.fixture)
 
     def sense(self, dt: float) -> None:
         w = self._world
-        for servo in self._servos.values():
-            servo.read(w.client, w.fixture)
-        for name, link in self._jaw_links.items():
-            self._jaw_forces[name] = contact_forces(w, w.fixture, link)
+        self._read_encoders(w.client, w.fixture)
+        forces = contact_forces(w, w.fixture, self._jaw_links.values())
+        self._jaw_forces = {name: forces[link] for name, link in self._jaw_links.items()}
         self._update_clamp(dt)
 
     def _pair_bears(self, body: int) -> bool:
@@ -129,6 +127,8 @@ class FixturePlant(ServoPlant):
                     self._attachments.detach(self._clamped)
                 self._clamped = None
             return
+        if not any(self._jaw_forces.values()):
+            return  # no jaw touches anything (most steps): nothing to clamp
         for part in self._world.parts.values():
             if self._pair_bears(part.body):
                 self._lost_for = 0.0

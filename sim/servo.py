@@ -73,40 +73,22 @@ class ServoAxis:
         self._position = units
         self.setpoint_counts = units * self.spec.counts_per_unit
 
-    def apply(self, client: int, body: int) -> None:
-        """Drive the joints toward the set-point (call before stepSimulation).
+    def drive(self) -> tuple[float, float]:
+        """The joint velocity demand (joint units/s) and force limit for this step.
 
-        All joints of the axis get the same velocity demand and force limit, from the error
-        of their mean position: the jaws of a self-centring pair (or fingers B and C on one
-        rotation drive) share one motor, so they push equally hard.
+        From the encoder read after the last physics step: nothing moves the joints between
+        that read and the next step. All joints of the axis get the same demand and limit,
+        from the error of their mean position: the jaws of a self-centring pair (or fingers B
+        and C on one rotation drive) share one motor, so they push equally hard.
         """
         t = self.tuning
-        target = self.setpoint_counts / self.spec.counts_per_unit
-        values = [
-            self.from_joint(p.getJointState(body, j, physicsClientId=client)[0])
-            for j in self.joints
-        ]
-        actual = sum(values) / len(values)
-        if self.servo_on:
-            error = target - actual
-            speed = max(-self.spec.max_speed, min(self.spec.max_speed, t.gain_per_s * error))
-            force = min(t.max_force, t.stiffness_per_unit * abs(error) + t.limp_friction)
-        else:
-            speed, force = 0.0, t.limp_friction
-        for joint in self.joints:
-            p.setJointMotorControl2(
-                body,
-                joint,
-                p.VELOCITY_CONTROL,
-                targetVelocity=self.to_joint(speed),
-                force=force,
-                physicsClientId=client,
-            )
+        if not self.servo_on:
+            return 0.0, t.limp_friction
+        error = self.setpoint_counts / self.spec.counts_per_unit - self._position
+        speed = max(-self.spec.max_speed, min(self.spec.max_speed, t.gain_per_s * error))
+        force = min(t.max_force, t.stiffness_per_unit * abs(error) + t.limp_friction)
+        return self.to_joint(speed), force
 
-    def read(self, client: int, body: int) -> None:
-        """Update the encoder from the joints (after stepSimulation)."""
-        values = [
-            self.from_joint(p.getJointState(body, j, physicsClientId=client)[0])
-            for j in self.joints
-        ]
-        self._position = sum(values) / len(values)
+    def read(self, joint_values: list[float]) -> None:
+        """Update the encoder from this axis' joint positions (after stepSimulation)."""
+        self._position = self.from_joint(sum(joint_values) / len(joint_values))

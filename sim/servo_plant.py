@@ -1,8 +1,14 @@
-"""The MotorPlant side every servo-driven plant shares: each axis letter is a ServoAxis."""
+"""The MotorPlant side every servo-driven plant shares: each axis letter is a ServoAxis.
+
+The plant drives and reads all its axes' joints with one PyBullet call each way per step
+(per-joint calls were a large share of the step's cost).
+"""
 
 from __future__ import annotations
 
 from typing import ClassVar
+
+import pybullet as p
 
 from drivers.galil.io_map import ControllerMap
 from sim.servo import ServoAxis
@@ -16,6 +22,8 @@ class ServoPlant:
     def __init__(self) -> None:
         self._servos: dict[str, ServoAxis] = {}
         self._outputs: dict[int, int] = {}
+        self._joint_list: list[int] = []
+        self._motors: tuple[list[float], list[float]] = ([], [])
 
     @property
     def axes(self) -> tuple[str, ...]:
@@ -37,6 +45,40 @@ class ServoPlant:
 
     def set_output(self, n: int, level: int) -> None:
         self._outputs[n] = level
+
+    def _joints(self) -> list[int]:
+        if not self._joint_list:
+            self._joint_list = [joint for servo in self._servos.values() for joint in servo.joints]
+        return self._joint_list
+
+    def _drive(self, client: int, body: int) -> None:
+        """Every axis' velocity demand and force limit to its joints (before stepSimulation)."""
+        velocities: list[float] = []
+        forces: list[float] = []
+        for servo in self._servos.values():
+            velocity, force = servo.drive()
+            velocities += [velocity] * len(servo.joints)
+            forces += [force] * len(servo.joints)
+        # PyBullet keeps a motor's settings until they change (an axis at rest: most steps).
+        if (velocities, forces) != self._motors:
+            p.setJointMotorControlArray(
+                body,
+                self._joints(),
+                p.VELOCITY_CONTROL,
+                targetVelocities=velocities,
+                forces=forces,
+                physicsClientId=client,
+            )
+            self._motors = (velocities, forces)
+
+    def _read_encoders(self, client: int, body: int) -> None:
+        """Every axis' encoder from its joints (after stepSimulation)."""
+        states = p.getJointStates(body, self._joints(), physicsClientId=client)
+        k = 0
+        for servo in self._servos.values():
+            n = len(servo.joints)
+            servo.read([state[0] for state in states[k : k + n]])
+            k += n
 
     def _servo(self, axis: str) -> ServoAxis:
         try:

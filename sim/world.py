@@ -120,6 +120,16 @@ class World:
         for body in (self.table, self.fixture):
             for index in range(-1, p.getNumJoints(body, physicsClientId=c)):
                 p.changeDynamics(body, index, lateralFriction=ph.part_friction, physicsClientId=c)
+        # The table never moves, so it sleeps from the start: PyBullet then skips the contacts
+        # between it and parts asleep on it (a third of a step's cost with the parts at
+        # rest); a part that wakes collides with it as before.
+        for index in range(-1, p.getNumJoints(self.table, physicsClientId=c)):
+            p.changeDynamics(
+                self.table,
+                index,
+                activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING | p.ACTIVATION_STATE_SLEEP,
+                physicsClientId=c,
+            )
         for finger in ("A", "B", "C"):
             for name in (f"pad_{finger}", f"finger_{finger}"):
                 p.changeDynamics(

@@ -40,6 +40,8 @@ HIGH_BIT = 0x80
 MAX_PROGRAM_LINE = 80
 MAX_COMMAND_LINE = 1024
 DOWNLOAD_END = b"\\"
+# The TIME operand counts servo samples: 1024 per second at the default TM 1000.
+SAMPLES_PER_SECOND = 1024
 _TERMINATOR = re.compile(rb"[:?]")
 
 # TC1 codes of the DMC-21x3 command reference that a host or the emulator may meet.

@@ -17,7 +17,12 @@ from functools import lru_cache
 import structlog
 
 from drivers.galil import record
-from drivers.galil.protocol import ERROR_TEXTS, encode_unsolicited, split_commands
+from drivers.galil.protocol import (
+    ERROR_TEXTS,
+    SAMPLES_PER_SECOND,
+    encode_unsolicited,
+    split_commands,
+)
 from sim.galil import errors
 from sim.galil.errors import DmcError
 from sim.galil.expressions import store
@@ -33,7 +38,6 @@ log = structlog.get_logger(__name__)
 MessageSink = Callable[[int, bytes], None]
 """Receives program output for a handle (0-7 for A-H), already encoded for the wire."""
 
-SAMPLES_PER_SECOND = 1024
 _UNSAFE_IN_MESSAGES = str.maketrans({":": " ", "?": " ", "\r": " ", "\n": " "})
 
 
@@ -133,6 +137,17 @@ class DmcController:
         self._command_plant()
 
     # --- sim clock ---------------------------------------------------------------------
+
+    @property
+    def busy(self) -> bool:
+        """Something here needs sim time to pass: a program thread, a waiting host command
+        (`AM`, `WT`) or an axis on a profile."""
+        with self._lock:
+            return (
+                any(self.threads)
+                or bool(self._pending)
+                or any(axis.moving for axis in self.axes.values())
+            )
 
     def tick(self, dt: float) -> None:
         """Advance motion, program threads and waiting host commands by `dt` seconds."""

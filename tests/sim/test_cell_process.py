@@ -20,11 +20,12 @@ async def test_devices_answer_over_tcp_and_the_clock_runs_in_the_child() -> None
         gripper = GalilGripper(GripperSettings(port=sim.ports["gripper"], timeout_margin_s=SLACK_S))
         await asyncio.wait_for(gripper.connect(), SLACK_S)
         try:
-            before = sim.now
-            # A Galil round trip needs the child's physics to tick the controller.
             state = await asyncio.wait_for(gripper.state(), SLACK_S)
             assert len(state.finger_positions_mm) == 3
-            assert sim.now > before
+            # `WT` is answered only after that much sim time: the child's clock runs.
+            before = sim.now
+            await asyncio.wait_for(gripper.client.command("WT 50"), SLACK_S)
+            assert sim.now >= before + 0.05
         finally:
             await gripper.close()
 

@@ -259,3 +259,17 @@ def test_a_label_started_from_the_host_clears_its_output_before_the_reply(rig: R
 def test_rem_is_a_comment_only_as_a_word(rig: Rig) -> None:
     _run_program(rig, "#A\nREMAIN=2\nREM REMAIN=3\nREM\nEN")
     assert rig.number("REMAIN") == 2.0
+
+
+def test_busy_while_a_thread_runs_or_an_axis_moves(rig: Rig) -> None:
+    # What lets the emulated cell fast-forward only while something awaits sim time.
+    assert not rig.controller.busy
+    rig.load("#A\nWT 100\nEN")
+    rig.ok("XQ #A")
+    assert rig.controller.busy
+    rig.run_until(lambda: not rig.controller.thread_running(0), 1.0)
+    assert not rig.controller.busy
+    rig.ok("SH A;PR 1000;BG A")
+    assert rig.controller.busy
+    rig.run_until(lambda: not rig.controller.busy, 5.0)
+    assert rig.number("_BGA") == 0.0
