@@ -27,6 +27,7 @@ from collections import deque
 from collections.abc import AsyncIterator, Callable, Iterator, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Literal
 
 import structlog
 from pydantic import BaseModel, Field
@@ -63,6 +64,17 @@ class GalilClientSettings(BaseModel):
     connect_timeout_s: float = Field(3.0, gt=0)
     error_query_timeout_s: float = Field(2.0, gt=0, description="timeout of the TC1 after a ?")
     poll_interval_s: float = Field(0.05, gt=0, description="output bit polling interval")
+    wait_clock: Literal["controller", "host"] = Field(
+        "controller",
+        description="clock that times program waits: the controller's TIME operand (an "
+        "emulator slower than real time then gets its own time) or the host's",
+    )
+    host_wait_factor: float = Field(
+        10.0,
+        ge=1,
+        description="with the controller clock, a wait also ends after this many times its "
+        "timeout on the host's clock (a controller whose clock stands still)",
+    )
     max_reply_bytes: int = Field(65536, ge=1024, description="longest reply accepted")
     message_history: int = Field(256, ge=1, description="program messages kept for late waits")
     message_handle: bool = Field(True, description="open the second handle for MG output")
@@ -430,16 +442,25 @@ class GalilClient:
         """
         period = interval or self.settings.poll_interval_s
         loop = asyncio.get_running_loop()
-        deadline = loop.time() + timeout_s
+        on_controller = self.settings.wait_clock == "controller"
+        host_limit = timeout_s * (self.settings.host_wait_factor if on_controller else 1.0)
+        host_deadline = loop.time() + host_limit
+        start = await self._controller_seconds() if on_controller else 0.0
         with self._hub.subscription() as queue:
             while True:
                 if round(await self.number(f"@OUT[{n:d}]")) == level:
                     return
-                remaining = deadline - loop.time()
+                remaining = host_deadline - loop.time()
+                if on_controller:
+                    left = timeout_s - (await self._controller_seconds() - start)
+                    remaining = min(remaining, left)
                 if remaining <= 0:
                     what = f"output {n} to read {level}"
                     raise GalilWaitTimeout(self.label, what, timeout_s, label)
                 await _pause(queue, min(period, remaining), message)
+
+    async def _controller_seconds(self) -> float:
+        return await self.number("TIME") / protocol.SAMPLES_PER_SECOND
 
     # -- internals -------------------------------------------------------------------------
 

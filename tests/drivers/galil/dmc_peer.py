@@ -42,6 +42,8 @@ class Quirks:
     """Mnemonics answered only after this many seconds."""
     flood_on: set[str] = field(default_factory=set)
     """Mnemonics answered with an endless unterminated reply."""
+    clock_rate: float = 1.0
+    """Controller seconds per host second of the TIME operand (0: a clock standing still)."""
 
 
 @dataclass
@@ -73,10 +75,12 @@ class FakeDmc:
         self._server: asyncio.Server | None = None
         self._changed = asyncio.Condition()
         self.port = 0
+        self._started = 0.0
 
     async def start(self) -> int:
         self._server = await asyncio.start_server(self._serve, "127.0.0.1", 0)
         self.port = self._server.sockets[0].getsockname()[1]
+        self._started = asyncio.get_running_loop().time()
         return self.port
 
     async def stop(self) -> None:
@@ -277,6 +281,9 @@ class FakeDmc:
             if operand.group(2) not in table:
                 raise _Refused(90)
             return float(table[operand.group(2)])
+        if expression == "TIME":
+            elapsed = asyncio.get_running_loop().time() - self._started
+            return float(int(elapsed * self.quirks.clock_rate * protocol.SAMPLES_PER_SECOND))
         if expression in self.variables:
             return self.variables[expression]
         try:

@@ -182,6 +182,37 @@ async def test_wait_output_timeout_names_bit_and_label(client: GalilClient) -> N
     assert "output 5 to read 1" in str(caught.value) and "#START2" in str(caught.value)
 
 
+async def test_wait_output_counts_the_controllers_time_not_the_hosts(
+    client: GalilClient, peer: FakeDmc
+) -> None:
+    # An emulator at a tenth of real time: the program's 0.05 controller-seconds take half
+    # a host second, longer than the 0.2 s timeout on the host's clock would allow.
+    peer.quirks.clock_rate = 0.1
+
+    async def slow(dmc: FakeDmc) -> None:
+        await asyncio.sleep(0.5)
+        dmc.outputs[2] = 1
+
+    peer.hooks["#SLOW"] = slow
+    await client.command("XQ #SLOW")
+    await client.wait_output(2, timeout_s=0.2, label="#SLOW")
+    assert peer.outputs[2] == 1
+
+
+async def test_wait_output_on_a_stopped_controller_clock_ends_on_the_host_limit(
+    peer: FakeDmc,
+) -> None:
+    peer.quirks.clock_rate = 0.0
+    settings = FAST.model_copy(update={"host_wait_factor": 2.0})
+    galil = GalilClient("127.0.0.1", peer.port, name="testdmc", settings=settings)
+    await galil.connect()
+    try:
+        with pytest.raises(GalilWaitTimeout, match="output 6 to read 1"):
+            await asyncio.wait_for(galil.wait_output(6, timeout_s=0.05, label="#X"), 5.0)
+    finally:
+        await galil.close()
+
+
 async def test_record_parses_positions_inputs_outputs(client: GalilClient, peer: FakeDmc) -> None:
     peer.positions.update(A=1450, D=-9000)
     peer.errors["C"] = -321

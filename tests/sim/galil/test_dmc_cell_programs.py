@@ -66,7 +66,8 @@ def test_gripper_start3_stops_each_finger_at_contact() -> None:
     ]
     rig = _gripper(contacts)
     took = _run(rig, "START3", 5, 12.0)
-    assert took == pytest.approx(6200 / 1450, abs=0.2)
+    # The last pad to touch (B), then the preload's SQZ counts at the same speed.
+    assert took == pytest.approx((6200 + rig.number("SQZ")) / 1450, abs=0.2)
     assert rig.texts()[-1] == "GRASP DONE"
     for contact in contacts:
         assert rig.plant.position(contact.axis) == contact.position
