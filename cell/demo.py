@@ -61,6 +61,8 @@ class DemoResult:
             "wall_time_s": round(self.wall_time_s, 3),
             "steps": self.steps,
             "events": self.events,
+            "reason": self.reason,
+            "prompts": self.prompts,
         }
 
 
@@ -140,6 +142,9 @@ async def follow_job(
                                     status=response.status_code,
                                     body=response.text,
                                 )
+                                job = await client.get(f"/api/v1/jobs/{job_id}")
+                                if job.is_success and job.json()["state"] in TERMINAL:
+                                    return str(job.json()["state"])
                                 continue
                         else:
                             response = await client.post(

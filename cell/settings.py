@@ -15,7 +15,15 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, SecretStr, field_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    SecretStr,
+    TypeAdapter,
+    ValidationError,
+    field_validator,
+)
 from pydantic.fields import FieldInfo
 from pydantic_settings import BaseSettings, PydanticBaseSettingsSource, SettingsConfigDict
 
@@ -37,6 +45,30 @@ class Endpoint(_Section):
     port: int = Field(ge=0, le=65535)
 
 
+class FaultHandling(BaseModel):
+    """How the supervisor treats bad camera frames and a part slipping in the fingers."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    grab_retries: int = Field(
+        2, ge=0, description="Grabs again after a missing or black frame before holding."
+    )
+    black_level: int = Field(
+        10,
+        ge=0,
+        le=254,
+        description="A frame whose brightest pixel is at most this (of 255) is black: the "
+        "lens covered, the light off or the sensor dead.",
+    )
+    transport_min_contacts: int = Field(
+        2,
+        ge=1,
+        le=3,
+        description="While a part is held, fewer tactile pads than this still touching of "
+        "those that touched after the grasp means it slipped (two pads hold a part).",
+    )
+
+
 class DeviceSettings(_Section):
     """Where each controller listens. The defaults are the emulated cell's default ports."""
 
@@ -50,6 +82,7 @@ class DeviceSettings(_Section):
     connect_timeout_s: float = Field(
         default=3.0, gt=0, description="Time allowed for one connection attempt."
     )
+    faults: FaultHandling = FaultHandling()
 
 
 class MotionSettings(_Section):
@@ -99,6 +132,17 @@ class MotionSettings(_Section):
     )
     inspection_distance_mm: float = Field(
         default=200.0, gt=0, description="Camera to shaft axis when looking at the cross-hole."
+    )
+    pin_hole_tolerance_deg: float = Field(
+        default=2.0,
+        gt=0,
+        description="The cross-hole axis within this of the pin's line needs no more turning "
+        "(the pin then follows the hole as measured; the hole allows 1.8 deg of tilt).",
+    )
+    pin_hole_turns: int = Field(
+        default=3,
+        ge=1,
+        description="Fixture turns (each followed by a fresh look) to line the hole up.",
     )
     view_height_mm: float = Field(
         default=220.0, gt=0, description="Camera height above the fixture's top for checks."
@@ -170,12 +214,68 @@ class ApiSettings(_Section):
     host: str = LOCALHOST
     port: int = Field(default=8000, ge=0, le=65535)
     tokens: list[ApiToken] = Field(default_factory=list)
+    tokens_file: Path | None = Field(
+        default=None,
+        description="TOML or YAML file whose `tokens` list (top level or under `[api]`, so the "
+        "config file itself may be named) replaces `tokens`; re-read whenever it changes and "
+        "on POST /api/v1/admin/tokens/reload, so tokens rotate without a restart.",
+    )
     cors_origins: list[str] = Field(
-        default_factory=list, description="Browser origins allowed; empty: CORS closed."
+        default_factory=list,
+        description="Browser origins allowed (CORS and the websocket's Origin check, besides "
+        "the service's own origin); empty: CORS closed.",
+    )
+    max_body_bytes: int = Field(
+        default=1_048_576, ge=0, description="Largest request body; a larger one gets 413."
+    )
+    auth_failures_allowed: int = Field(
+        default=10,
+        ge=1,
+        description="Invalid tokens one client address may present within the window; beyond "
+        "that it gets 429 until the oldest failure leaves the window.",
+    )
+    auth_failure_window_s: float = Field(
+        default=60.0, gt=0, description="The window over which invalid tokens are counted."
     )
     websocket_queue: int = Field(
         default=1000, gt=0, description="Events buffered per websocket client before it is cut."
     )
+    websocket_max_message_bytes: int = Field(
+        default=16_384, gt=0, description="Largest websocket message; a larger one closes 1009."
+    )
+    websocket_messages_per_s: float = Field(
+        default=20.0,
+        gt=0,
+        description="Sustained messages per second one websocket client may send; beyond the "
+        "burst the connection is closed with 1008.",
+    )
+    websocket_message_burst: int = Field(
+        default=40, ge=1, description="Messages a websocket client may send at once."
+    )
+
+
+def read_tokens_file(path: Path) -> list[ApiToken]:
+    """The tokens of a tokens file, or a `ConfigError` naming the file and the problem.
+
+    Validation messages name the entry and field only: pydantic's own text would quote
+    the rejected value, which may be a token.
+    """
+    data = read_config_file(path)
+    section = data.get("api", data)
+    raw = section.get("tokens", []) if isinstance(section, dict) else None
+    if not isinstance(raw, list):
+        raise ConfigError(f"{path}: `tokens` must be a list of {{name, role, token}}")
+    try:
+        tokens = TypeAdapter(list[ApiToken]).validate_python(raw)
+    except ValidationError as exc:
+        problems = "; ".join(
+            f"tokens.{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in exc.errors()
+        )
+        raise ConfigError(f"{path}: {problems}") from None
+    secrets_seen = [t.token.get_secret_value() for t in tokens]
+    if len(set(secrets_seen)) != len(secrets_seen):
+        raise ConfigError(f"{path}: the same token is listed twice")
+    return tokens
 
 
 class SimSettings(_Section):
@@ -189,6 +289,28 @@ class SimSettings(_Section):
     )
     speed: float | None = Field(
         default=None, gt=0, description="Sim seconds per wall second; None: as fast as possible."
+    )
+
+
+class TelemetrySettings(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    rate_hz: float = Field(
+        default=4.0,
+        gt=0,
+        le=50,
+        description="Samples of the cached cell state per second; at most this many "
+        "messages of each type are sent per second, and only when something changed.",
+    )
+    subscriber_queue: int = Field(
+        default=8,
+        gt=0,
+        description="Messages kept per subscriber; a slow one loses the oldest, not the latest.",
+    )
+    overlays_remembered: int = Field(
+        default=16,
+        gt=0,
+        description="Recent vision overlays whose frame timestamp is kept.",
     )
 
 
@@ -214,6 +336,7 @@ class Settings(BaseSettings):
     grasp: GraspSettings = GraspSettings()
     solver: SolverSettings = SolverSettings()
     api: ApiSettings = ApiSettings()
+    telemetry: TelemetrySettings = TelemetrySettings()
     sim: SimSettings = SimSettings()
 
     @classmethod

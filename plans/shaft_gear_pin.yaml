@@ -23,6 +23,8 @@ parts:
       base_height: 20.0
       cross_hole_diameter: 5.0
       cross_hole_from_top: 10.0  # hole axis perpendicular to the shaft axis
+      tip_chamfer: 1.0           # 45 deg lead-in on the tip: a bore lands within it
+      cross_hole_chamfer: 0.5    # 45 deg countersink on both openings of the cross-hole
     mass_kg: 0.35
     features: [base, cross_hole]
     orientations: [lying, standing]
@@ -34,6 +36,7 @@ parts:
       step_diameter: 28.0        # raised hub on one face
       step_height: 5.0
       bore_diameter: 16.5
+      bore_chamfer: 0.5          # 45 deg on both bore edges
     mass_kg: 0.12
     features: [step, bore]
     orientations: [step_up, step_down]
@@ -43,6 +46,7 @@ parts:
       diameter: 62.0
       thickness: 10.0
       bore_diameter: 16.5
+      bore_chamfer: 0.5          # 45 deg on both bore edges
     mass_kg: 0.22
     features: [bore]
     orientations: [flat]

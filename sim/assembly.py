@@ -16,11 +16,17 @@ do that a 1/240 s rigid-body step cannot resolve on its own:
 
 Every constraint is made only when its geometric condition holds; tolerances derive from
 the part dimensions (sim.assembly_geometry).
+
+Most steps have nothing to judge, so two shortcuts keep the rules cheap (the verdict is the
+same): a free part farther from a shaft than any rule's window is out of reach, and a part
+found out of reach is not judged again until either body moves or a hold on it changes
+(resting parts, asleep in PyBullet, keep bit-identical poses).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 import pybullet as p
@@ -51,12 +57,32 @@ def _rotation_onto(a: ag.Matrix, b: ag.Matrix) -> ag.Matrix:
 
 GEAR_KINDS = ("small_gear", "big_gear")
 
+_PairKey = tuple[object, ...]
+"""What an out-of-reach verdict on a (shaft, part) pair depends on: both bodies, their raw
+poses, whether the part is held and whether it is seated on that shaft."""
+
 
 class AssemblyRules:
     def __init__(self, world: World, attachments: Attachments, settings: AssemblySettings) -> None:
         self._world = world
         self._attachments = attachments
         self._settings = settings
+        self._missed: set[str] = set()
+        self._apart: dict[tuple[str, str], _PairKey] = {}
+        d = world.dims
+        # Every rule's window on a free part's frame lies along the shaft's axis (within the
+        # chamfer of it), from its base to 10 mm over its tip plus the part's height, or
+        # around the cross-hole within the pin's centring tolerance.
+        size = max(d.small_gear.height, d.big_gear.height, d.pin.length)
+        self._reach_mm = (
+            d.shaft.length
+            + 10.0
+            + size
+            + max(ag.lead_in(d.small_gear, d), ag.lead_in(d.big_gear, d))
+            + settings.slack_mm
+            + settings.pin_centre_tolerance_mm
+        )
+        self._com_mm: dict[int, float] = {}
 
     def gear_dims(self, kind: str) -> GearDims:
         d = self._world.dims
@@ -77,16 +103,57 @@ class AssemblyRules:
 
     def step(self, dt: float) -> None:
         w = self._world
-        shafts = [part.name for part in w.parts.values() if part.kind == "shaft"]
+        c = w.client
+        shafts = [part for part in w.parts.values() if part.kind == "shaft"]
         for shaft in shafts:
-            s_matrix = w.part_matrix(shaft)
+            s_matrix: ag.Matrix | None = None
+            shaft_pose = p.getBasePositionAndOrientation(shaft.body, physicsClientId=c)
             for part in list(w.parts.values()):
-                if part.kind in GEAR_KINDS:
-                    self._gear(shaft, s_matrix, part.name, part.kind)
-                elif part.kind == "pin":
-                    self._pin(shaft, s_matrix, part.name)
+                if part.kind not in GEAR_KINDS and part.kind != "pin":
+                    continue
+                pair = (shaft.name, part.name)
+                pose = p.getBasePositionAndOrientation(part.body, physicsClientId=c)
+                held = self._held(part.name)
+                seated = self._attachments.find(shaft.name, part.name) is not None
+                key = (shaft.body, part.body, shaft_pose, pose, held, seated)
+                if self._apart.get(pair) == key:
+                    continue
+                # (A part with a miss on record is judged in full: that clears the record.)
+                if (
+                    not held
+                    and part.name not in self._missed
+                    and self._out_of_reach(shaft.body, shaft_pose[0], part.body, pose[0])
+                ):
+                    apart = True
+                else:
+                    if s_matrix is None:
+                        s_matrix = w.part_matrix(shaft.name)
+                    if part.kind == "pin":
+                        apart = self._pin(shaft.name, s_matrix, part.name)
+                    else:
+                        apart = self._gear(shaft.name, s_matrix, part.name, part.kind)
+                if apart:
+                    self._apart[pair] = key
+                else:
+                    self._apart.pop(pair, None)
 
-    def _gear(self, shaft: str, s_matrix: ag.Matrix, name: str, kind: str) -> None:
+    def _out_of_reach(
+        self, shaft: int, shaft_com: Sequence[float], part: int, part_com: Sequence[float]
+    ) -> bool:
+        """The part's frame is farther from the shaft's than any rule's window (judged by the
+        centres of mass PyBullet reports, less their offsets from the frames)."""
+        slack = self._com_offset_mm(shaft) + self._com_offset_mm(part)
+        return math.dist(shaft_com, part_com) / MM - slack > self._reach_mm
+
+    def _com_offset_mm(self, body: int) -> float:
+        if body not in self._com_mm:
+            com = p.getDynamicsInfo(body, -1, physicsClientId=self._world.client)[3]
+            self._com_mm[body] = math.hypot(*com) / MM
+        return self._com_mm[body]
+
+    def _gear(self, shaft: str, s_matrix: ag.Matrix, name: str, kind: str) -> bool:
+        """Apply the rules to one gear; True if they would do nothing again while neither
+        body moves and the holds stay as they are."""
         w, s = self._world, self._settings
         g = self.gear_dims(kind)
         seat = self._attachments.find(shaft, name)
@@ -95,23 +162,41 @@ class AssemblyRules:
             if held:
                 # The gripper took the gear again: it comes off the shaft only as physics lets it.
                 self._attachments.detach(seat)
-            return
+            return False
         rel = ag.relation(s_matrix, w.part_matrix(name))
         if rel.tilt_deg > ag.max_tilt_deg(g, w.dims) + s.slack_deg:
-            return
+            return True
         on_tol = ag.on_shaft_lateral_tolerance(g, w.dims) + s.slack_mm
         lower = ag.lower_face(rel, g)
         tip = w.dims.shaft.length
         if held:
             # Held: only the lead-in acts (the part shifts in the fingers as it meets the
             # chamfer); sliding and seating happen once the fingers let go.
-            guide = ag.guide_lateral_tolerance(g, w.dims, s.chamfer_mm)
+            guide = ag.guide_lateral_tolerance(g, w.dims)
             # The grasp constraint moves the part over a few steps, so the shift starts a
             # little above the tip (an arm at 500 mm/s crosses the chamfer in one step).
-            if s.slack_mm < rel.lateral_mm <= guide and tip - 2.0 <= lower <= tip + 10.0:
+            at_tip = tip - 2.0 <= lower <= tip + 10.0
+            if s.slack_mm < rel.lateral_mm <= guide and at_tip:
                 self._centre(shaft, s_matrix, name, rel, held=True)
-            return
-        if rel.lateral_mm <= on_tol and lower < tip - s.chamfer_mm:
+                return False
+            if at_tip and guide < rel.lateral_mm < g.diameter / 2 and name not in self._missed:
+                tip_point = s_matrix[:3, 3] + s_matrix[:3, 2] * tip
+                # Once per approach: what an integrator needs to know when a gear jams.
+                self._missed.add(name)
+                log.warning(
+                    "sim.bore_misses_shaft",
+                    gear=name,
+                    lateral_mm=round(rel.lateral_mm, 3),
+                    guide_mm=round(guide, 3),
+                    lower_face_mm=round(lower, 2),
+                    shaft_tip_mm=[round(float(v), 2) for v in tip_point[:2]],
+                    gear_mm=[round(float(v), 2) for v in w.part_matrix(name)[:2, 3]],
+                )
+            if not at_tip:
+                self._missed.discard(name)
+            return True
+        lead = ag.lead_in(g, w.dims)
+        if rel.lateral_mm <= on_tol and lower < tip - lead:
             seats = self._seats(shaft, s_matrix, name)
             level, below = min(seats, key=lambda seat: abs(lower - seat[0]))
             if abs(lower - level) <= s.seat_contact_mm:
@@ -123,10 +208,12 @@ class AssemblyRules:
             elif lower > max(seat[0] for seat in seats) + 2.0:
                 # Above its seat the bore guides it; near the seat the contacts take over.
                 self._slide(s_matrix, name)
-            return
-        guided = on_tol < rel.lateral_mm <= ag.guide_lateral_tolerance(g, w.dims, s.chamfer_mm)
-        if guided and tip - 2.0 * s.chamfer_mm - 2.0 <= lower <= tip + 1.0:
+            return False
+        guided = on_tol < rel.lateral_mm <= ag.guide_lateral_tolerance(g, w.dims)
+        if guided and tip - 2.0 * lead - 2.0 <= lower <= tip + 1.0:
             self._centre(shaft, s_matrix, name, rel, held=False)
+            return False
+        return True
 
     def _seats(self, shaft: str, s_matrix: ag.Matrix, name: str) -> list[tuple[float, str]]:
         """(axial height, part below) a gear can rest on: the base's top, then the nominal
@@ -196,30 +283,65 @@ class AssemblyRules:
             quat,
         )
 
-    def _pin(self, shaft: str, s_matrix: ag.Matrix, name: str) -> None:
+    def _pin(self, shaft: str, s_matrix: ag.Matrix, name: str) -> bool:
+        """Apply the rules to one pin; True as `_gear`."""
         w, s = self._world, self._settings
         held = self._held(name)
         if self._attachments.find(shaft, name) is not None:
             if held:
                 self._attachments.detach_part_from(shaft, name)
-            return
+            return False
         d = w.dims
         pin_matrix = w.part_matrix(name)
         off_axis, tilt, along = ag.pin_relation(s_matrix, pin_matrix, d.shaft.cross_hole_z)
         clearance = ag.radial_clearance(d.shaft.cross_hole_diameter, d.pin.diameter)
         max_tilt = math.degrees(math.atan2(2 * clearance, d.shaft.diameter))
-        if tilt > max_tilt + s.slack_deg or off_axis > clearance + s.chamfer_mm:
-            return
+        reach = d.pin.length / 2 + d.shaft.diameter / 2 + 1.0
+        guide = ag.pin_guide_tolerance(d)
+        if tilt > max_tilt + s.slack_deg or off_axis > guide:
+            if held and along <= reach and off_axis < d.shaft.diameter:
+                if name not in self._missed:
+                    self._missed.add(name)
+                    log.warning(
+                        "sim.pin_misses_hole",
+                        pin=name,
+                        off_axis_mm=round(off_axis, 3),
+                        tilt_deg=round(tilt, 2),
+                        max_tilt_deg=round(max_tilt + s.slack_deg, 2),
+                        guide_mm=round(guide, 3),
+                    )
+            else:
+                self._missed.discard(name)
+            return True
         if held:
             # Entering or in the hole: the hole's chamfer and walls guide the pin, which
             # shifts in the fingers onto the hole's axis.
-            reach = d.pin.length / 2 + d.shaft.diameter / 2 + 1.0
             if off_axis > s.slack_mm and along <= reach:
                 self._align_pin(s_matrix, name, pin_matrix)
-            return
+                return False
+            return True
         if along <= s.pin_centre_tolerance_mm:
+            self._lay_in_hole(s_matrix, name, pin_matrix)
             self._attachments.attach(shaft, name, w.parts[shaft].body, -1, 1e3)
             log.info("sim.pin_seated", pin=name, shaft=shaft, off_axis_mm=round(off_axis, 3))
+            return False
+        return True
+
+    def _lay_in_hole(self, s_matrix: ag.Matrix, name: str, pin_matrix: ag.Matrix) -> None:
+        """A pin through the hole lies along it: the walls, 0.25 mm round it, leave it no
+        other pose (the channel's collision boxes let it sit up to ~0.5 mm off in a corner)."""
+        w = self._world
+        hole_point = s_matrix[:3, 3] + s_matrix[:3, 2] * w.dims.shaft.cross_hole_z
+        axis = s_matrix[:3, 0]
+        z = pin_matrix[:3, 2]
+        target = axis if float(z @ axis) > 0 else -axis
+        rotation = _rotation_onto(z, target) @ pin_matrix[:3, :3]
+        origin = hole_point + axis * float((pin_matrix[:3, 3] - hole_point) @ axis)
+        w.set_body_pose(
+            w.parts[name].body,
+            (float(origin[0]), float(origin[1]), float(origin[2])),
+            quat_from_matrix(rotation),
+        )
 
     def _align_pin(self, s_matrix: ag.Matrix, name: str, pin_matrix: ag.Matrix) -> None:
         w = self._world

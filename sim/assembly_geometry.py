@@ -2,11 +2,12 @@
 truth both judge by (mm, degrees, base frame).
 
 Tolerances come from the part dimensions. A bore of diameter D on a shaft of diameter d
-has the radial clearance c = (D - d) / 2 (0.25 mm for 16.5 on 16); the chamfers on the
-shaft's tip and the bore's edges (`AssemblySettings.chamfer_mm`, 0.5 mm) guide a bore whose
-axis lies within c + chamfer (0.75 mm) of the shaft's onto it. Once on the shaft a bore's
-axis cannot be farther off than the clearance; the ring model's polygonal bore adds the
-corner slack r_bore * (1 / cos(pi / n) - 1) (0.072 mm for 24 segments). A gear of
+has the radial clearance c = (D - d) / 2 (0.25 mm for 16.5 on 16); the 45 deg chamfers on
+the shaft's tip (1 mm) and the bore's edges (0.5 mm), part dimensions in the plan file,
+guide a bore whose axis lies within c + both chamfers (1.75 mm) of the shaft's onto it; the
+cross-hole's 0.5 mm countersink guides a pin within its clearance + 0.5 mm. Once on the
+shaft a bore's axis cannot be farther off than the clearance; the ring model's polygonal
+bore adds the corner slack r_bore * (1 / cos(pi / n) - 1) (0.072 mm for 24 segments). A gear of
 thickness t on the shaft can tilt at most atan(2c / t) (2.9 deg for 10 mm).
 """
 
@@ -61,8 +62,20 @@ def on_shaft_lateral_tolerance(g: GearDims, dims: PartDims) -> float:
     return radial_clearance(g.bore_diameter, dims.shaft.diameter) + corner
 
 
-def guide_lateral_tolerance(g: GearDims, dims: PartDims, chamfer_mm: float) -> float:
-    return radial_clearance(g.bore_diameter, dims.shaft.diameter) + chamfer_mm
+def lead_in(g: GearDims, dims: PartDims) -> float:
+    """Lateral reach of the chamfers where a bore meets the shaft's tip (45 deg each)."""
+    return dims.shaft.tip_chamfer + g.bore_chamfer
+
+
+def guide_lateral_tolerance(g: GearDims, dims: PartDims) -> float:
+    return radial_clearance(g.bore_diameter, dims.shaft.diameter) + lead_in(g, dims)
+
+
+def pin_guide_tolerance(dims: PartDims) -> float:
+    """Pin axis to hole axis at which the hole's countersink still guides the pin in."""
+    return radial_clearance(dims.shaft.cross_hole_diameter, dims.pin.diameter) + (
+        dims.shaft.cross_hole_chamfer
+    )
 
 
 def max_tilt_deg(g: GearDims, dims: PartDims) -> float:

@@ -4,12 +4,16 @@ Axes A, B, C close the fingers (counts from home, the reverse limit switch at 0,
 axis D turns fingers B and C. Tactile input n (1-3 for A-C) reads 0 only while that
 finger's pad presses on something with at least the threshold normal force. A part is held
 (fixed to the palm by a constraint) once at least `hold_min_fingers` powered pads press on
-it, and stays held while that many of those fingers stay powered and closed; it drops once
-that has not been true for the debounce time (motors off, fingers opening).
+it, and stays held while that many of those fingers stay powered and closed; it drops as
+soon as fewer than that stay powered (motors off), or once they have been opened from where
+they closed for the debounce time.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
+import pybullet as p
 import structlog
 
 from drivers.galil.io_map import GRIPPER
@@ -100,7 +104,15 @@ class GripperPlant(ServoPlant):
         return sum(self._pad_forces[axis].values())
 
     def pad_pressed(self, axis: str) -> bool:
-        return self.pad_force(axis) >= self._settings.tactile_threshold_n
+        """The pad's input: pressed by a contact, or holding the part the gripper holds.
+
+        Once held, the part is fixed to the palm and the pad forces are internal to that
+        constraint (they fall to nothing while the fingers still press): a finger of the
+        holding set reads contact for as long as it keeps the part (`_still_closed`).
+        """
+        if self.pad_force(axis) >= self._settings.tactile_threshold_n:
+            return True
+        return self._held is not None and self._holding(axis)
 
     @property
     def light_on(self) -> bool:
@@ -115,16 +127,14 @@ class GripperPlant(ServoPlant):
     def step(self, dt: float) -> None:
         """Drive the joints toward the controller's set-points (before stepSimulation)."""
         w = self._world
-        for servo in self._servos.values():
-            servo.apply(w.client, w.robot)
+        self._drive(w.client, w.robot)
 
     def sense(self, dt: float) -> None:
         """Read encoders and pads, then grasp or drop (after stepSimulation)."""
         w = self._world
-        for servo in self._servos.values():
-            servo.read(w.client, w.robot)
-        for axis, link in self._pads.items():
-            self._pad_forces[axis] = contact_forces(w, w.robot, link)
+        self._read_encoders(w.client, w.robot)
+        forces = contact_forces(w, w.robot, self._pads.values())
+        self._pad_forces = {axis: forces[link] for axis, link in self._pads.items()}
         self._update_hold(dt)
 
     def _touching(self, body: int, threshold: float) -> int:
@@ -144,7 +154,15 @@ class GripperPlant(ServoPlant):
                 self._lost_for = 0.0
                 return
             self._lost_for += dt
-            if part is None or self._lost_for >= s.release_debounce_s:
+            # Fingers switched off squeeze nothing from that step on (the supervisor moves
+            # away right after a release); only a finger pushed back open, as by a knock,
+            # gets the debounce time to close on the part again.
+            powered = sum(1 for axis in self._grip_at if self._servos[axis].servo_on)
+            if (
+                part is None
+                or powered < s.hold_min_fingers
+                or self._lost_for >= s.release_debounce_s
+            ):
                 log.info(
                     "sim.gripper_drop",
                     part=self._held.part,
@@ -154,8 +172,11 @@ class GripperPlant(ServoPlant):
                 )
                 if part is not None:
                     self._attachments.detach(self._held)
+                    self._collide_with_fingers(part.body, self._grip_at, True)
                 self._held = None
             return
+        if not any(self._pad_forces.values()):
+            return  # no pad touches anything (most steps): nothing to grasp
         for part in self._world.parts.values():
             if self._touching(part.body, s.tactile_threshold_n) >= s.hold_min_fingers:
                 self._lost_for = 0.0
@@ -171,8 +192,23 @@ class GripperPlant(ServoPlant):
                     self._world.robot_links["palm"],
                     s.hold_max_force_n,
                 )
+                self._collide_with_fingers(part.body, self._grip_at, False)
                 log.info("sim.gripper_grasp", part=part.name, fingers=sorted(self._grip_at))
                 return
+
+    def _collide_with_fingers(self, body: int, axes: Iterable[str], enable: bool) -> None:
+        """Switch contacts between a part and the holding fingers off while the grip
+        constraint holds it (and on again once it drops): those contacts are internal to
+        the grip, and the solver resolving them against the constraint shoves the part about
+        in the hand (millimetres for a pin when the arm accelerates)."""
+        w = self._world
+        for axis in axes:
+            for name in (f"finger_{axis}", f"pad_{axis}"):
+                link = w.robot_links.get(name)
+                if link is not None:
+                    p.setCollisionFilterPair(
+                        w.robot, body, link, -1, int(enable), physicsClientId=w.client
+                    )
 
     def _still_closed(self) -> int:
         """Fingers still holding: motor on and not opened from where they closed on the part.
@@ -186,9 +222,15 @@ class GripperPlant(ServoPlant):
         for axis, forces in self._pad_forces.items():
             if axis not in self._grip_at and forces.get(body, 0.0) >= s.tactile_threshold_n:
                 self._grip_at[axis] = self._servos[axis].position_units
-        return sum(
-            1
-            for axis, closed_at in self._grip_at.items()
-            if self._servos[axis].servo_on
-            and self._servos[axis].position_units >= closed_at - s.release_open_mm
+                self._collide_with_fingers(body, (axis,), False)
+        return sum(1 for axis in self._grip_at if self._holding(axis))
+
+    def _holding(self, axis: str) -> bool:
+        """Finger `axis` is in the holding set, powered and not opened from where it closed."""
+        closed_at = self._grip_at.get(axis)
+        servo = self._servos[axis]
+        return (
+            closed_at is not None
+            and servo.servo_on
+            and servo.position_units >= closed_at - self._settings.release_open_mm
         )

@@ -25,6 +25,9 @@ class ShaftDims:
     cross_hole_diameter: float
     cross_hole_from_top: float
     mass: float
+    tip_chamfer: float = 0.0
+    """45 deg lead-in on the tip (mm): what lets a bore slightly off the axis find it."""
+    cross_hole_chamfer: float = 0.0
 
     @property
     def cross_hole_z(self) -> float:
@@ -40,6 +43,7 @@ class GearDims:
     mass: float
     step_diameter: float = 0.0
     step_height: float = 0.0
+    bore_chamfer: float = 0.0
 
     @property
     def height(self) -> float:
@@ -70,6 +74,7 @@ def _gear(part: Part, stepped: bool) -> GearDims:
         mass=part.mass_kg,
         step_diameter=part.dim("step_diameter") if stepped else 0.0,
         step_height=part.dim("step_height") if stepped else 0.0,
+        bore_chamfer=part.dimensions.get("bore_chamfer", 0.0),
     )
 
 
@@ -88,6 +93,8 @@ def load_part_dims(plan_path: Path = DEFAULT_PLAN) -> PartDims:
             cross_hole_diameter=shaft.dim("cross_hole_diameter"),
             cross_hole_from_top=shaft.dim("cross_hole_from_top"),
             mass=shaft.mass_kg,
+            tip_chamfer=shaft.dimensions.get("tip_chamfer", 0.0),
+            cross_hole_chamfer=shaft.dimensions.get("cross_hole_chamfer", 0.0),
         ),
         small_gear=_gear(parts["small_gear"], stepped=True),
         big_gear=_gear(parts["big_gear"], stepped=False),

@@ -58,7 +58,10 @@ class GripperPlantSettings(_Model):
         2.0, gt=0, description="a holding finger opened this far from its grasp lets go"
     )
     release_debounce_s: float = Field(
-        0.1, ge=0, description="contact lost this long before a held part drops"
+        0.1,
+        ge=0,
+        description="a powered holding finger pushed open this long before the part drops "
+        "(motors off drop it at once)",
     )
     servo_gain_per_s: float = Field(40.0, gt=0, description="position loop gain (1/s)")
     servo_stiffness_n_per_mm: float = Field(
@@ -95,12 +98,6 @@ class FixturePlantSettings(_Model):
 
 
 class AssemblySettings(_Model):
-    chamfer_mm: float = Field(
-        0.5,
-        ge=0,
-        description="lead-in chamfer on the shaft's tip and the bores' edges: a bore within "
-        "radial clearance + chamfer of the shaft axis is guided onto it",
-    )
     slack_mm: float = Field(
         0.1, ge=0, description="numerical slack on the derived lateral tolerances (contacts)"
     )

@@ -107,7 +107,7 @@ class VisionFinder:
         part = self.parts[operation.part]
         if operation.kind is OperationKind.MOUNT and part.shape is Shape.DISK:
             check = await self.service.check_gear(
-                view.frame, camera, part.name, axis_xy, expected_mm[2]
+                view.frame, camera, part.name, axis_xy, expected_mm[2], operation.orientation
             )
             if math.isfinite(check.offset_mm):
                 ok = check.offset_mm <= self.gear_tolerance_mm

@@ -81,7 +81,13 @@ def located_dict(located: LocatedPart) -> dict[str, Any]:
         "top_z_mm": round(located.top_z_mm, 2),
         "yaw_deg": round(located.yaw_deg, 2),
         "orientation": located.orientation.value,
+        "width_mm": _rounded(located.size.width_mm),
+        "length_mm": _rounded(located.size.length_mm),
     }
+
+
+def _rounded(value: float | None) -> float | None:
+    return None if value is None else round(value, 2)
 
 
 def save_png(path: Path, frame: Frame) -> None:
@@ -330,8 +336,8 @@ class OperationCycle:
 
     async def locate(self, op: Operation, part: Part, found: Detection) -> Detection:
         """Look again from straight above the part, closer: a bore has to meet the shaft
-        within its clearance plus the chamfer (under a millimetre), more than a
-        search-pose view gives."""
+        within its clearance plus the chamfers (1.75 mm), tighter than a search-pose view
+        places it once the in-hand shift and the shaft's tilt are added."""
         located = found.located
         height = self.ctx.settings.supervisor.motion.locate_height_mm
         view_pose = self.ctx.motions.view_point(
@@ -500,18 +506,21 @@ class OperationCycle:
         depth = self.ctx.settings.grasp.pin_holder_depth_mm
         located = pin_in_holder(self.ctx.layout, part, depth)
         grasp = await self._plan_grasp(op, located, [])
-        if (
-            await self._grasp(
-                op, grasp.config, grasp.fingers, grasp.opening_mm, grasp.poses, attempt=0
-            )
-            is None
-        ):
+        grasped = await self._grasp(
+            op, grasp.config, grasp.fingers, grasp.opening_mm, grasp.poses, attempt=0
+        )
+        if grasped is None:
             raise HoldRequired(
                 "grasp_failed",
                 "the pin was not gripped at its holder: check it stands in the holder, then resume",
                 ("retry",),
             )
-        held = Held.at_grasp(part, located_frame(located, part), grasp.poses.grasp)
+        frame = located_frame(located, part)
+        if "tactile_centre_mm" in grasped:
+            # The pads find the pin off the gripper axis when the holder does not hold it
+            # exactly where it is taught: a millimetre matters against a 0.75 mm lead-in.
+            frame = self._felt(frame, grasp.poses.grasp, grasped["tactile_centre_mm"])
+        held = Held.at_grasp(part, frame, grasp.poses.grasp)
         return Pick(held, grasp, located, grasp.poses.lift)
 
     async def pick_from_fixture(self, op: Operation, part: Part) -> Pick:
@@ -699,12 +708,22 @@ class OperationCycle:
                 )
             first = angle
             turned = 0.0
-            # Turn, look again, correct: up to three times, so a fixture that turns the other
-            # way round (or a coarse first measurement) still ends with the hole on the line.
-            for _ in range(3):
+            tolerance = self.ctx.settings.supervisor.motion.pin_hole_tolerance_deg
+            turns = self.ctx.settings.supervisor.motion.pin_hole_turns
+            # Turn, look again, correct: a fixture that turns the other way round (or a
+            # coarse first measurement) still ends with the hole on the line; the last
+            # measurement is judged too.
+            for attempt in range(turns + 1):
                 turn = (azimuth - angle + 90.0) % 180.0 - 90.0
-                if abs(turn) <= 2.0:
+                if abs(turn) <= tolerance:
                     break
+                if attempt == turns:
+                    raise HoldRequired(
+                        "pin_hole",
+                        f"the cross-hole does not line up (at {angle:.1f} deg, wanted "
+                        f"{azimuth:.1f} deg, {turns} turns): turn the shaft by hand, then resume",
+                        ("retry",),
+                    )
                 state = await self.ctx.devices.refresh_fixture()
                 absolute = state.rotation_deg + turn
                 if absolute < 0.0:
@@ -722,13 +741,6 @@ class OperationCycle:
                         ("retry",),
                     )
                 angle = measured
-            else:
-                raise HoldRequired(
-                    "pin_hole",
-                    f"the cross-hole does not line up (at {angle:.1f} deg, wanted "
-                    f"{azimuth:.1f} deg): turn the shaft by hand, then resume",
-                    ("retry",),
-                )
             await self.ctx.devices.refresh_fixture()
             self.ctx.progress.hole_axis_deg = angle
             self.ctx.progress.pin_side_deg = azimuth
@@ -896,6 +908,8 @@ class OperationCycle:
                 flange = await self._joints(self._ik(view_pose))
                 frame = await self._grab()
             assert flange is not None
+            # Kept with the job: what the placement was judged from.
+            save_png(self.ctx.job_dir / f"verify_{op.id}.png", frame)
             view = View("verify", frame, flange)
             check = await self.ctx.finder.check_placement(view, op, expected)
             if check.overlay_png is not None:

@@ -12,46 +12,59 @@ from pathlib import Path
 import pytest
 from rich.console import Console
 
-from cell.demo import run_demo
+from cell.demo import DemoResult, run_demo
 from cell.settings import load_settings
 
-# The plain scenario completes in most runs (pin through the cross-hole included), but a
-# small gear still jams on the shaft's tip now and then, and step_up / missing_part do not
-# complete yet: see the README, "Status against the emulated cell". Drop the mark
-# once all three pass reliably.
-pytestmark = [
-    pytest.mark.slow,
-    pytest.mark.xfail(
-        reason="gear mount and the step_up / missing_part routes not reliable yet", strict=False
-    ),
-]
+pytestmark = pytest.mark.slow
 
 DIRECT = ["fix_shaft", "mount_small_gear", "mount_big_gear", "insert_pin", "remove_assembly"]
 
 
-async def demo(tmp_path: Path, scenario: str, seed: int):  # type: ignore[no-untyped-def]
+async def demo(tmp_path: Path, scenario: str, seed: int) -> DemoResult:
     settings = load_settings(data_dir=tmp_path, sim={"seed": seed, "scenario": scenario})
     return await run_demo(settings, Console(quiet=True))
 
 
+def completed_or_xfail(result: DemoResult) -> None:
+    """The decisions above are asserted strictly; the physical end of the run is not yet
+    reliable (README, "Status against the emulated cell"): report it as an expected
+    failure with what stopped it, and check the ground truth whenever it does complete."""
+    if result.state != "Complete":
+        pytest.xfail(f"ended {result.state}: {result.reason or result.prompts[-1:]}")
+    assert result.assembly_ok, result.truth
+
+
+def steps_done(result: DemoResult, operation: str) -> set[str]:
+    return {
+        s["name"] for s in result.steps if s["operation"] == operation and s["status"] == "done"
+    }
+
+
 async def test_plain_scenario_assembles(tmp_path: Path) -> None:
     result = await demo(tmp_path, "plain", 3)
-    assert result.state == "Complete", result.truth
-    assert result.assembly_ok, result.truth
     assert result.sequence == DIRECT
+    assert result.prompts[0] == "submit the workpieces"
+    assert "turn the gear upside down and place it again" not in result.prompts
+    completed_or_xfail(result)
     assert result.prompts == ["submit the workpieces"]
 
 
 async def test_step_up_gear_takes_the_alternative_without_a_prompt(tmp_path: Path) -> None:
     result = await demo(tmp_path, "step_up", 5)
-    assert result.state == "Complete", result.truth
-    assert result.assembly_ok, result.truth
     assert result.sequence[:3] == ["fix_small_gear", "insert_shaft", "refix_subassembly"]
+    assert result.prompts[0] == "submit the workpieces"
+    assert "turn the gear upside down and place it again" not in result.prompts
+    assert {"grasp", "fixture_fix", "verify"} <= steps_done(result, "fix_small_gear")
+    completed_or_xfail(result)
     assert result.prompts == ["submit the workpieces"]
 
 
 async def test_missing_part_holds_then_completes(tmp_path: Path) -> None:
     result = await demo(tmp_path, "missing_part", 7)
-    assert result.state == "Complete", result.truth
-    assert result.assembly_ok, result.truth
-    assert "workpiece not found in the workspace: big_gear" in result.prompts
+    assert result.sequence == DIRECT
+    assert result.prompts[0] == "submit the workpieces"
+    if "workpiece not found in the workspace: big_gear" not in result.prompts:
+        pytest.xfail(f"ended {result.state} before the big gear's search: {result.prompts[-1]}")
+    # The scripted operator placed the gear and resumed: the job picked it up.
+    assert {"grasp", "place", "release"} <= steps_done(result, "mount_big_gear")
+    completed_or_xfail(result)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from drivers.rapid.irb140 import quat_from_matrix
+from sim.assembly_geometry import guide_lateral_tolerance
 from sim.engine import SimEngine
 from sim.truth import GroundTruth
 
@@ -76,12 +77,15 @@ async def test_closing_on_air_trips_no_tactile_input(empty_engine: SimEngine) ->
     assert e.gripper.held_part is None
 
 
-@pytest.mark.parametrize(("offset_mm", "mounted"), [(0.0, True), (0.5, True), (3.0, False)])
+# Offsets as fractions of the lead-in tolerance the part dimensions give (clearance + the
+# tip's and the bore's chamfers): inside it the chamfers guide the bore on, beyond it not.
+@pytest.mark.parametrize(("of_guide", "mounted"), [(0.0, True), (0.8, True), (1.4, False)])
 async def test_gear_mounts_only_when_its_bore_is_aligned(
-    empty_engine: SimEngine, offset_mm: float, mounted: bool
+    empty_engine: SimEngine, of_guide: float, mounted: bool
 ) -> None:
     e = empty_engine
     w = e.world
+    offset_mm = of_guide * guide_lateral_tolerance(w.dims.small_gear, w.dims)
     w.add_part("shaft", "shaft", (100.0, -300.0, 0.5), (1.0, 0.0, 0.0, 0.0))
     await e.run_for(0.5)
     s = w.part_matrix("shaft")
