@@ -325,6 +325,14 @@ class ShaftDetector:
         yaw = image_direction_to_yaw(intrinsics, cam, region.centroid, image_dir, model.mid_height)
         x, y = pixels_to_plane(intrinsics, cam, [region.centroid], model.mid_height)[0, :2]
         x, y, yaw, resid, grow = self._fit(model, region, span / 2, x, y, yaw)
+        # The extent measured on one plane overstates the length by the parallax of the
+        # base's top (a lying base stands 40 mm high): compare the silhouette's extent
+        # with the model's at the fitted pose instead.
+        base_px, body_px = model.polygons(x, y, yaw, grow)
+        predicted = (np.vstack([base_px, body_px]) - c) @ axis
+        predicted_span = float(predicted.max() - predicted.min())
+        if predicted_span > 0:
+            length = shaft.length * span / predicted_span
         area_match = math.exp(-abs(grow) / 2.0)
         length_match = 1 - abs(length - shaft.length) / s.length_tolerance_mm
         confidence = max(0.0, min(1.0, area_match * math.exp(-resid) * (0.5 + 0.5 * length_match)))
