@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/flexcell plan solve plans/shaft_gear_pin.yaml
+	$(BIN)/flexcell demo --seed 3
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
