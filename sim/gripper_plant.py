@@ -84,6 +84,8 @@ class GripperPlant(ServoPlant):
         self._pads = {axis: world.robot_links[f"pad_{axis}"] for axis in FINGER_AXES}
         self._pad_forces: dict[str, dict[int, float]] = {axis: {} for axis in FINGER_AXES}
         self._held: Attachment | None = None
+        self._overlapping: set[tuple[int, int]] = set()
+        """(part, finger link) pairs with contacts off since a drop, until they separate."""
         self._grip_at: dict[str, float] = {}
         self._lost_for = 0.0
 
@@ -136,6 +138,8 @@ class GripperPlant(ServoPlant):
         forces = contact_forces(w, w.robot, self._pads.values())
         self._pad_forces = {axis: forces[link] for axis, link in self._pads.items()}
         self._update_hold(dt)
+        if self._overlapping:
+            self._restore_contacts()
 
     def _touching(self, body: int, threshold: float) -> int:
         """Fingers pressing on a body: pad force over the threshold, motor on (a limp finger
@@ -172,7 +176,7 @@ class GripperPlant(ServoPlant):
                 )
                 if part is not None:
                     self._attachments.detach(self._held)
-                    self._collide_with_fingers(part.body, self._grip_at, True)
+                    self._overlapping.update(self._finger_links(part.body, self._grip_at))
                 self._held = None
             return
         if not any(self._pad_forces.values()):
@@ -193,22 +197,35 @@ class GripperPlant(ServoPlant):
                     s.hold_max_force_n,
                 )
                 self._collide_with_fingers(part.body, self._grip_at, False)
+                self._overlapping = {pair for pair in self._overlapping if pair[0] != part.body}
                 log.info("sim.gripper_grasp", part=part.name, fingers=sorted(self._grip_at))
                 return
 
+    def _finger_links(self, body: int, axes: Iterable[str]) -> set[tuple[int, int]]:
+        names = [f"{kind}_{axis}" for axis in axes for kind in ("finger", "pad")]
+        links = (self._world.robot_links.get(name) for name in names)
+        return {(body, link) for link in links if link is not None}
+
     def _collide_with_fingers(self, body: int, axes: Iterable[str], enable: bool) -> None:
         """Switch contacts between a part and the holding fingers off while the grip
-        constraint holds it (and on again once it drops): those contacts are internal to
-        the grip, and the solver resolving them against the constraint shoves the part about
-        in the hand (millimetres for a pin when the arm accelerates)."""
+        constraint holds it: those contacts are internal to the grip, and the solver
+        resolving them against the constraint shoves the part about in the hand
+        (millimetres for a pin when the arm accelerates). They come back on after the drop
+        once finger and part no longer overlap (`_restore_contacts`)."""
         w = self._world
-        for axis in axes:
-            for name in (f"finger_{axis}", f"pad_{axis}"):
-                link = w.robot_links.get(name)
-                if link is not None:
-                    p.setCollisionFilterPair(
-                        w.robot, body, link, -1, int(enable), physicsClientId=w.client
-                    )
+        for _, link in self._finger_links(body, axes):
+            p.setCollisionFilterPair(w.robot, body, link, -1, int(enable), physicsClientId=w.client)
+
+    def _restore_contacts(self) -> None:
+        """Contacts of a dropped part with the fingers that held it, back on once apart: the
+        pads pressed into it while contacts were off, and switching them on while they
+        still overlap would blast the part off the shaft it was just released onto."""
+        w = self._world
+        for body, link in list(self._overlapping):
+            near = p.getClosestPoints(w.robot, body, 0.0, linkIndexA=link, physicsClientId=w.client)
+            if not near:
+                p.setCollisionFilterPair(w.robot, body, link, -1, 1, physicsClientId=w.client)
+                self._overlapping.discard((body, link))
 
     def _still_closed(self) -> int:
         """Fingers still holding: motor on and not opened from where they closed on the part.
