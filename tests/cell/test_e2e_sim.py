@@ -30,7 +30,8 @@ def completed_or_xfail(result: DemoResult) -> None:
     reliable (README, "Status against the emulated cell"): report it as an expected
     failure with what stopped it, and check the ground truth whenever it does complete."""
     if result.state != "Complete":
-        pytest.xfail(f"ended {result.state}: {result.reason or result.prompts[-1:]}")
+        # The last prompt is what stopped it (the scripted operator aborts what it cannot do).
+        pytest.xfail(f"ended {result.state}: {result.prompts[-1]}")
     assert result.assembly_ok, result.truth
 
 

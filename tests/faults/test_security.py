@@ -392,7 +392,8 @@ async def test_repeated_auth_failures_are_rate_limited_per_address(tmp_path: Pat
     cell.service.app.state.auth_limiter = limiter
     bad = {"Authorization": f"Bearer {BAD_TOKEN}"}
     try:
-        async with asgi_client(cell, "10.0.0.1") as a, asgi_client(cell, "10.0.0.2") as b:
+        # In-process clients with documentation addresses (RFC 5737): nothing connects.
+        async with asgi_client(cell, "192.0.2.1") as a, asgi_client(cell, "192.0.2.2") as b:
             for _ in range(3):
                 assert (await a.get("/api/v1/jobs", headers=bad)).status_code == 401
                 now[0] += 1.0
@@ -400,7 +401,7 @@ async def test_repeated_auth_failures_are_rate_limited_per_address(tmp_path: Pat
             assert blocked.status_code == 429
             assert blocked.json()["error"] == "too_many_auth_failures"
             assert blocked.headers["retry-after"] == "57"
-            assert "10.0.0.1" in blocked.json()["detail"]
+            assert "192.0.2.1" in blocked.json()["detail"]
             # Another address is not locked out, and its first failure is a plain 401.
             assert (await b.get("/api/v1/jobs", headers=auth("viewer"))).status_code == 200
             assert (await b.get("/api/v1/jobs", headers=bad)).status_code == 401
