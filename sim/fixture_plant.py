@@ -39,20 +39,8 @@ class FixturePlant(ServoPlant):
         self._attachments = attachments
         self._settings = settings
         j = world.fixture_joints
-        jaw = ServoTuning(
-            gain_per_s=settings.servo_gain_per_s,
-            stiffness_per_unit=settings.servo_stiffness_n_per_mm,
-            max_force=settings.jaw_force_n,
-            limp_friction=settings.limp_friction_n,
-            limit_tolerance=settings.limit_tolerance,
-        )
-        turn = ServoTuning(
-            gain_per_s=settings.servo_gain_per_s,
-            stiffness_per_unit=settings.rotation_torque_nm,
-            max_force=settings.rotation_torque_nm,
-            limp_friction=settings.limp_friction_n,
-            limit_tolerance=settings.limit_tolerance,
-        )
+        jaw = ServoTuning.of(settings, settings.servo_stiffness_n_per_mm, settings.jaw_force_n)
+        turn = ServoTuning.of(settings, settings.rotation_torque_nm, settings.rotation_torque_nm)
         self._pairs: dict[str, tuple[str, ...]] = {}
         for axis, name, _ in JAWS:
             self._pairs.setdefault(axis, ())

@@ -45,19 +45,9 @@ class GripperPlant(ServoPlant):
         self._settings = settings
         j = world.robot_joints
         g = world.gripper_geometry
-        finger = ServoTuning(
-            gain_per_s=settings.servo_gain_per_s,
-            stiffness_per_unit=settings.servo_stiffness_n_per_mm,
-            max_force=g.finger_force,
-            limp_friction=settings.limp_friction_n,
-            limit_tolerance=settings.limit_tolerance,
-        )
-        rotation = ServoTuning(
-            gain_per_s=settings.servo_gain_per_s,
-            stiffness_per_unit=settings.rotation_torque_nm,
-            max_force=settings.rotation_torque_nm,
-            limp_friction=settings.limp_friction_n,
-            limit_tolerance=settings.limit_tolerance,
+        finger = ServoTuning.of(settings, settings.servo_stiffness_n_per_mm, g.finger_force)
+        rotation = ServoTuning.of(
+            settings, settings.rotation_torque_nm, settings.rotation_torque_nm
         )
         # The finger switches sit 1 mm past the nominal course (the mechanical stop 0.5 mm
         # further): a 4.5 mm pin needs pads 2.25 mm from the axis, just past full course.

@@ -11,11 +11,23 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import pybullet as p
 
 from drivers.galil.io_map import AxisSpec
 from sim.models.urdf import MM
+
+
+class PlantTuning(Protocol):
+    """The servo figures a plant's settings share (gripper and fixture)."""
+
+    @property
+    def servo_gain_per_s(self) -> float: ...
+    @property
+    def limp_friction_n(self) -> float: ...
+    @property
+    def limit_tolerance(self) -> float: ...
 
 
 @dataclass(frozen=True)
@@ -26,6 +38,16 @@ class ServoTuning:
     max_force: float
     limp_friction: float
     limit_tolerance: float
+
+    @classmethod
+    def of(cls, plant: PlantTuning, stiffness_per_unit: float, max_force: float) -> ServoTuning:
+        return cls(
+            gain_per_s=plant.servo_gain_per_s,
+            stiffness_per_unit=stiffness_per_unit,
+            max_force=max_force,
+            limp_friction=plant.limp_friction_n,
+            limit_tolerance=plant.limit_tolerance,
+        )
 
 
 @dataclass
