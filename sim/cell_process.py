@@ -4,6 +4,7 @@
         sim.ports                                  # the device servers on 127.0.0.1
         sim.now                                    # sim seconds (shared memory, any thread)
         await sim.assembly_report()                # ground truth, computed in the child
+        await sim.arm_started()                    # ground truth: the next arm motion began
         await sim.operate("place", "big_gear", "POS3")   # the operator's hands
 
 The physics loop steps as fast as the host allows; in the service's process it would hold
@@ -98,6 +99,12 @@ class SimCellProcess:
     async def assembly_report(self) -> AssemblyReport:
         report: AssemblyReport = await self._ask("assembly_report")
         return report
+
+    async def arm_started(self) -> float:
+        """Sim seconds at the first physics step with the arm on a trajectory (now, if it
+        is moving already): a test can act while a motion is provably in flight."""
+        at: float = await self._ask("arm_started")
+        return at
 
     async def operate(self, action: str, *args: Any) -> Any:
         """`Operator.<action>(*args)` in the child; its result, or its OperatorError."""
@@ -265,6 +272,9 @@ def _answer(
         stop.set()
         return
     name, args = message
+    if name == "arm_started":
+        _answer_when_arm_moves(conn, cell)
+        return
     try:
         if name == "assembly_report":
             result: Any = cell.truth.assembly_report()
@@ -276,3 +286,18 @@ def _answer(
         conn.send((False, exc))
         return
     conn.send((True, result))
+
+
+def _answer_when_arm_moves(conn: multiprocessing.connection.Connection, cell: SimCell) -> None:
+    """Answer from the first physics step that has the arm moving (parent waits meanwhile)."""
+    engine = cell.engine
+
+    def check() -> None:
+        if engine.arm.moving:
+            engine.after_step.remove(check)
+            conn.send((True, engine.clock.now))
+
+    if engine.arm.moving:
+        conn.send((True, engine.clock.now))
+    else:
+        engine.after_step.append(check)

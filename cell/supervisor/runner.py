@@ -53,6 +53,7 @@ class JobRunner:
     async def _initialise(self) -> dict[str, Any]:
         devices = self.ctx.devices
         await devices.wait_connected()
+        retreated_from = await self._retreat_up()
         names = ["arm", "gripper", "camera"]
         # Homing the fixture opens its jaws: never while it holds an assembly.
         if not self.ctx.progress.stack:
@@ -66,7 +67,25 @@ class JobRunner:
         target = JointTarget(home)
         devices.arm_pose = await devices.call("arm", lambda: arm.move_joints(target))
         devices.arm_joints = home
-        return {"initialised": names}
+        return {"initialised": names, "retreated_from_z_mm": retreated_from}
+
+    async def _retreat_up(self) -> float | None:
+        """Straight up to the transfer height when the arm stands lower (a restarted job:
+        the move the dead service sent ran to its end among the parts). Homing is a joint
+        move that would sweep the fingers through whatever is beside them, and homing the
+        fingers there could shove the part they surround."""
+        devices = self.ctx.devices
+        pose = await devices.refresh_arm()
+        safe_z = self.ctx.layout.safe_height_mm
+        z = float(pose.position_mm[2])
+        if z >= safe_z - 1e-3:
+            return None
+        arm = devices.devices.arm
+        up = self.ctx.motions.at_least(pose, safe_z)
+        devices.arm_pose = await devices.call("arm", lambda: arm.move_linear(up))
+        devices.arm_joints = None
+        log.info("arm_retreated_up", from_z_mm=round(z, 1), to_z_mm=safe_z)
+        return round(z, 1)
 
     async def _execute(self) -> None:
         progress = self.ctx.progress

@@ -53,8 +53,12 @@ class World:
     fixture_rotation: float = 0.0
     hole_axis_at_zero: float = 10.0
     moves: int = 0
+    trail: list[tuple[str, tuple[float, float, float]]] = field(default_factory=list)
+    """Every arm motion: its kind ("joints" or "linear") and the flange position it reached."""
     block_moves: asyncio.Event | None = None
     """When set (cleared), arm moves wait for it: lets a test act mid-move."""
+    block_grasps: asyncio.Event | None = None
+    """When set (cleared), grasps wait for it before closing: the fingers are around a part."""
 
     def place_part(self, name: str, region: str, orientation: Orientation) -> None:
         rect = self.layout.search_poses[region].subregion
@@ -114,6 +118,7 @@ class FakeArm:
         await self._motion()
         flange = irb140.forward(target.degrees)
         self._at(flange.position_mm, flange.quaternion)
+        self.world.trail.append(("joints", flange.position_mm))
         return Pose(flange.position_mm, flange.quaternion, flange.config)
 
     def _at(self, position: tuple[float, float, float], q: tuple[float, ...]) -> None:
@@ -124,6 +129,7 @@ class FakeArm:
     async def move_linear(self, target: Pose) -> Pose:
         await self._motion()
         self._at(target.position_mm, target.quaternion)
+        self.world.trail.append(("linear", target.position_mm))
         return target
 
     async def move_linear_to_joints(self, target: JointTarget) -> Pose:
@@ -162,6 +168,8 @@ class FakeGripper:
         self.config = config
 
     async def grasp(self, fingers: int) -> ContactReport:
+        if self.world.block_grasps is not None:
+            await self.world.block_grasps.wait()
         if self.world.grasp_failures > 0:
             self.world.grasp_failures -= 1
             raise GraspFailed("gripper", fingers, ("A", "B", "C")[:fingers])

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import asyncio
 from pathlib import Path
 
 import pytest
 from cellkit import Cell, open_cell, plain_world, prompt_opened, state_is, wait_event
+from fakes import World
 
 from cell.grasp.model import Orientation
 from cell.jobs.states import CommandRefused
@@ -194,24 +196,27 @@ async def test_lost_arm_suspends_and_resumes_by_itself(cell: Cell) -> None:
     assert [s.status for s in steps].count("interrupted") == 1
 
 
-async def test_restart_brings_the_job_back_held_and_resume_completes(tmp_path: Path) -> None:
-    first = await open_cell(tmp_path, plain_world())
+async def crash_at(tmp_path: Path, world: World, step: str, operation: str) -> str:
+    """Run a job until `step` of `operation` starts, then crash: the task dies with the
+    process, nothing gets to record a state change. Returns the job's id."""
+    first = await open_cell(tmp_path, world)
     with first.bus.subscribe() as sub:
         job_id = await start_job(first)
         await submit(first, job_id, sub)
         await wait_event(
             sub,
             lambda e: (
-                e.type == "step"
-                and e.data["step"] == "verify"
-                and e.data["operation"] == "mount_small_gear"
+                e.type == "step" and e.data["step"] == step and e.data["operation"] == operation
             ),
         )
-    # A crash: the task dies with the process, nothing gets to record a state change.
-    active = first.supervisor._active[job_id]
-    active.task.cancel()
-    world = first.world
+    first.supervisor._active[job_id].task.cancel()
     await first.service.services.store.close()
+    return job_id
+
+
+async def test_restart_brings_the_job_back_held_and_resume_completes(tmp_path: Path) -> None:
+    world = plain_world()
+    job_id = await crash_at(tmp_path, world, "verify", "mount_small_gear")
 
     second = await open_cell(tmp_path, world)
     try:
@@ -231,5 +236,31 @@ async def test_restart_brings_the_job_back_held_and_resume_completes(tmp_path: P
         small = [s.name for s in steps if s.operation == "mount_small_gear"]
         assert small.count("grasp") == 1 and small.count("verify") == 2
         assert world.output == ["assembly"]
+    finally:
+        await second.service.close()
+
+
+async def test_a_restart_among_the_parts_goes_straight_up_before_homing(tmp_path: Path) -> None:
+    world = plain_world()
+    world.block_grasps = asyncio.Event()  # the crash comes with the fingers around the shaft
+    job_id = await crash_at(tmp_path, world, "grasp", "fix_shaft")
+    world.block_grasps = None
+    low = world.flange
+    safe_z = world.layout.safe_height_mm
+    assert low[2] < safe_z  # the fingers are down around the shaft
+
+    second = await open_cell(tmp_path, world)
+    try:
+        before = len(world.trail)
+        with second.bus.subscribe() as sub:
+            await second.supervisor.command(job_id, "unhold", *OP)
+            await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
+        kind, reached = world.trail[before]
+        assert kind == "linear"
+        assert reached == pytest.approx((low[0], low[1], safe_z))
+        assert world.trail[before + 1][0] == "joints"  # then home, from above the parts
+        steps = second.service.services.store.repo.list_steps(job_id)
+        initialise = [s for s in steps if s.name == "initialise"][-1]
+        assert initialise.outputs["retreated_from_z_mm"] == pytest.approx(low[2], abs=0.1)
     finally:
         await second.service.close()

@@ -3,8 +3,9 @@
 The emulated cell runs in a process of its own (a child of the test, not of the service),
 so the world outlives the service as the real cell would. `flexcell serve --config FILE`
 runs as another process on a data directory of the test. The job is created and followed
-over the public API; when the first operation's pregrasp motion is running the service is
-SIGKILLed, then started again on the same data directory. Asserted: the job is Held with
+over the public API; once the first operation's pregrasp step is running and the sim's ground
+truth says the arm is on its way (so the motion was really sent) the service is SIGKILLed,
+then started again on the same data directory. Asserted: the job is Held with
 "supervisor restarted during step X" (X the step that was running), every event committed
 before the kill is still there with contiguous per-job seqs, the cell's world was kept (the
 arm where the interrupted motion took it), and unhold re-initialises the devices and carries
@@ -13,6 +14,7 @@ on from the checkpoint past the interrupted step into the next operation.
 
 from __future__ import annotations
 
+import asyncio
 import secrets
 import signal
 from collections.abc import AsyncIterator, Callable
@@ -43,12 +45,15 @@ SEED = 3
 FIRST_OPERATION = "fix_shaft"
 KILL_AT = "pregrasp"
 """A motion step (MoveAbsJ) with nothing in the fingers: the arm is moving when it dies."""
+BEFORE_KILL_AT = "grasp_plan"
+"""The step before it, which moves nothing: the first arm motion after it is KILL_AT's."""
 STEPS_FROM_KILL_AT = ("pregrasp", "preshape", "approach", "grasp")
 """Where the job may be when the kill lands (the event reaches the test late on a loaded
 machine): the part is still on the table in all four."""
 PHASE_TIMEOUT_S = 420.0
 """Per phase (start to the kill, resume to the next operation, to the end); loaded CI."""
 ARM_SETTLED_S = 0.2
+ARM_MOVING_TIMEOUT_S = 60.0
 ARM_AT_TARGET_MM = 1.0
 OPERATOR_RETRIES = 2
 RETRYABLE = frozenset({"grasp_failed", "no_grasp"})
@@ -113,8 +118,13 @@ async def run_to_kill_point(cell: Cell) -> tuple[str, Follower]:
         )
         await answer_prompt(client, job_id, prompt)
         await follow.wait_for(
-            step_event(KILL_AT, operation=FIRST_OPERATION), PHASE_TIMEOUT_S, f"{KILL_AT} running"
+            step_event(BEFORE_KILL_AT, operation=FIRST_OPERATION),
+            PHASE_TIMEOUT_S,
+            f"{BEFORE_KILL_AT} running",
         )
+    # Step events are committed before the motion is sent and reach the test late on a
+    # loaded machine; the sim's ground truth says when KILL_AT's motion has begun.
+    await asyncio.wait_for(cell.sim.arm_started(), ARM_MOVING_TIMEOUT_S)
     return job_id, follow
 
 

@@ -7,7 +7,10 @@ import asyncio
 import pytest
 from simcell_helpers import SLACK_S, ephemeral_settings
 
+from drivers.devices.abb_arm import AbbArm
 from drivers.devices.galil_gripper import GalilGripper, GripperSettings
+from drivers.devices.interfaces import JointTarget
+from drivers.rapid.settings import ArmSettings, RapidSettings
 from sim.cell_process import SimCellProcess
 from sim.operator import OperatorError
 from sim.scenario import builtin_scenario
@@ -58,3 +61,23 @@ async def test_a_cell_that_cannot_start_raises_and_its_process_ends() -> None:
         with pytest.raises(RuntimeError, match="not running"):
             await clash.assembly_report()
         assert (await first.assembly_report()).checks  # the first cell is unaffected
+
+
+async def test_arm_started_answers_at_the_first_step_of_a_motion() -> None:
+    async with SimCellProcess(ephemeral_settings(), builtin_scenario("plain"), seed=2) as sim:
+        arm = AbbArm(ArmSettings(rapid=RapidSettings(host="127.0.0.1", port=sim.ports["rapid"])))
+        await asyncio.wait_for(arm.connect(), SLACK_S)
+        try:
+            start = await asyncio.wait_for(arm.current_pose(), SLACK_S)
+            waiting = asyncio.create_task(sim.arm_started())
+            # Nothing moves the arm yet: the answer waits for a motion.
+            done, _ = await asyncio.wait({waiting}, timeout=0.2)
+            assert not done
+            before = sim.now
+            joints = (10.0, 0.0, 0.0, 0.0, 30.0, 0.0)
+            reached = await asyncio.wait_for(arm.move_joints(JointTarget(joints)), SLACK_S)
+            started = await asyncio.wait_for(waiting, SLACK_S)
+            assert before <= started < sim.now
+            assert reached.position_mm != start.position_mm
+        finally:
+            await arm.close()
