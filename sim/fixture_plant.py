@@ -5,14 +5,21 @@ switch, counting up as they open), axis D the turntable that carries them. A jaw
 by a part stops while the controller's set-point runs on, so the position error grows:
 what `#FIXING` watches.
 A part is clamped (fixed to the turntable, so axis D turns it) while both jaws of a pair
-press on it, and released once no pair does for the debounce time.
+press on it, and released once no pair does for the debounce time. The jaws are
+self-centring and square what stands on the plate between them (data sheet: +/-0.05 mm,
+2500 N): the clamp centres the part's axis on each pair that bears and stands it upright,
+instead of freezing the lean it had when the jaws first touched it.
 """
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import structlog
 
 from drivers.galil.io_map import FIXTURE
+from drivers.rapid.irb140 import quat_from_matrix
 from sim.attachments import Attachment, Attachments, contact_forces
 from sim.models.fixture import JAWS
 from sim.servo import ServoAxis, ServoTuning
@@ -94,12 +101,63 @@ class FixturePlant(ServoPlant):
         self._jaw_forces = {name: forces[link] for name, link in self._jaw_links.items()}
         self._update_clamp(dt)
 
-    def _pair_bears(self, body: int) -> bool:
+    def _bearing_pairs(self, body: int) -> list[str]:
         threshold = self._settings.clamp_threshold_n
-        return any(
-            all(self._jaw_forces[n].get(body, 0.0) >= threshold for n in names)
-            for names in self._pairs.values()
+        return [
+            axis
+            for axis, names in self._pairs.items()
+            if all(self._jaw_forces[n].get(body, 0.0) >= threshold for n in names)
+        ]
+
+    def _pair_bears(self, body: int) -> bool:
+        return bool(self._bearing_pairs(body))
+
+    def _square(self, name: str) -> None:
+        """Stand a part that rests on the plate upright and centre it on the bearing pairs."""
+        w, s = self._world, self._settings
+        radius = self._footprint_radius(w.parts[name].kind)
+        if radius is None or self._attachments.of_part(name):
+            return  # not a part the jaws square, or the fingers still hold it
+        plate = w.link_matrix(w.fixture, w.fixture_links["turntable"])
+        to_plate = plate[:3, :3].T
+        part = w.part_matrix(name)
+        axis = to_plate @ part[:3, 2]
+        tilt = math.degrees(math.acos(min(1.0, abs(float(axis[2])))))
+        origin = to_plate @ (part[:3, 3] - plate[:3, 3])
+        top = w.fixture_geometry.turntable_thickness
+        lowest = float(origin[2]) - radius * math.sin(math.radians(tilt))
+        if tilt > s.square_max_tilt_deg or lowest - top > s.square_max_lift_mm:
+            return
+        up = 1.0 if axis[2] > 0 else -1.0
+        x = to_plate @ part[:3, 0]
+        yaw = math.atan2(float(x[1]), float(x[0]))
+        c, sn = math.cos(yaw), math.sin(yaw)
+        local = np.array([[c, -sn * up, 0.0], [sn, c * up, 0.0], [0.0, 0.0, up]])
+        bearing = self._bearing_pairs(w.parts[name].body)
+        centred = np.array(
+            [
+                0.0 if "A" in bearing else float(origin[0]),
+                0.0 if "C" in bearing else float(origin[1]),
+                top if up > 0 else float(origin[2]),
+            ]
         )
+        position = plate[:3, :3] @ centred + plate[:3, 3]
+        w.set_body_pose(
+            w.parts[name].body,
+            (float(position[0]), float(position[1]), float(position[2])),
+            quat_from_matrix(plate[:3, :3] @ local),
+        )
+        log.info("sim.fixture_squared", part=name, tilt_deg=round(tilt, 2))
+
+    def _footprint_radius(self, kind: str) -> float | None:
+        dims = self._world.dims
+        if kind == "shaft":
+            return dims.shaft.base_diameter / 2
+        if kind == "small_gear":
+            return dims.small_gear.diameter / 2
+        if kind == "big_gear":
+            return dims.big_gear.diameter / 2
+        return None
 
     def _update_clamp(self, dt: float) -> None:
         s = self._settings
@@ -120,6 +178,7 @@ class FixturePlant(ServoPlant):
         for part in self._world.parts.values():
             if self._pair_bears(part.body):
                 self._lost_for = 0.0
+                self._square(part.name)
                 self._clamped = self._attachments.attach(
                     "fixture",
                     part.name,

@@ -93,6 +93,15 @@ class FixturePlantSettings(_Model):
     servo_stiffness_n_per_mm: float = Field(500.0, gt=0)
     rotation_torque_nm: float = Field(7.5, gt=0, description="axis D max torque (data sheet)")
     clamp_max_force_n: float = Field(3000.0, gt=0)
+    square_max_tilt_deg: float = Field(
+        5.0,
+        ge=0,
+        description="self-centring jaws square a part standing on the plate tilted by at most "
+        "this when they clamp it (more, and they clamp it where it is)",
+    )
+    square_max_lift_mm: float = Field(
+        1.0, ge=0, description="a part whose lowest point is this close to the plate stands on it"
+    )
     limp_friction_n: float = Field(2.0, ge=0)
     limit_tolerance: float = Field(0.0004, gt=0, description="as the gripper's, in mm or deg")
 
