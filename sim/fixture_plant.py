@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pybullet as p
 import structlog
 
 from drivers.galil.io_map import FIXTURE
@@ -67,6 +68,14 @@ class FixturePlant(ServoPlant):
             self._servos[axis].start_at(world.client, world.fixture, start)
         self._servos["D"].start_at(world.client, world.fixture, start_rotation_deg)
         self._jaw_links = {name: world.fixture_links[f"jaw_{name}"] for _, name, _ in JAWS}
+        for link in self._jaw_links.values():
+            p.changeDynamics(
+                world.fixture,
+                link,
+                contactStiffness=settings.jaw_contact_stiffness_n_per_m,
+                contactDamping=settings.jaw_contact_damping_n_s_per_m,
+                physicsClientId=world.client,
+            )
         self._jaw_forces: dict[str, dict[int, float]] = {name: {} for name in self._jaw_links}
         self._clamped: Attachment | None = None
         self._lost_for = 0.0

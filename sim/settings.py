@@ -93,6 +93,16 @@ class FixturePlantSettings(_Model):
     servo_stiffness_n_per_mm: float = Field(500.0, gt=0)
     rotation_torque_nm: float = Field(7.5, gt=0, description="axis D max torque (data sheet)")
     clamp_max_force_n: float = Field(3000.0, gt=0)
+    jaw_contact_stiffness_n_per_m: float = Field(
+        1e6,
+        gt=0,
+        description="jaw-to-part contact as a spring (1 mm at 1000 N): the solver's default "
+        "rigid contact let the jaws sink 1 mm into a clamped part and shake it by 0.5 mm and "
+        "0.5 deg in its constraint",
+    )
+    jaw_contact_damping_n_s_per_m: float = Field(
+        600.0, gt=0, description="damping of that spring (about critical for the parts' mass)"
+    )
     square_max_tilt_deg: float = Field(
         5.0,
         ge=0,

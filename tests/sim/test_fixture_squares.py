@@ -15,9 +15,9 @@ from sim.part_dims import load_part_dims
 from sim.settings import SimSettings
 
 LEAN_DEG = 4.0
-UPRIGHT_DEG = 1.0
-"""What is left after the clamp: the jaws' contacts keep the clamped part moving by a few
-tenths of a degree and millimetre in the constraint (PyBullet's multibody contacts)."""
+UPRIGHT_DEG = 0.2
+CENTRED_MM = 0.2
+"""What the jaws' contact springs leave of it once clamped (sim.settings, jaw_contact_*)."""
 
 
 async def clamp_leaning_shaft(engine: SimEngine, lean_deg: float) -> np.ndarray:
@@ -49,7 +49,7 @@ async def test_a_leaning_shaft_is_clamped_upright_and_centred() -> None:
         tilt = math.degrees(math.acos(float(clamped[2, 2])))
         assert tilt < UPRIGHT_DEG
         fx, fy, _ = engine.layout.fixture.position_mm
-        assert float(np.hypot(clamped[0, 3] - fx, clamped[1, 3] - fy)) < 1.0
+        assert float(np.hypot(clamped[0, 3] - fx, clamped[1, 3] - fy)) < CENTRED_MM
     finally:
         engine.close()
 
