@@ -38,7 +38,9 @@ def _logging_to_stderr() -> None:
     """Keep stdout for results (JSON, tables) when nobody configured logging yet."""
     if not structlog.is_configured():
         structlog.configure(
-            logger_factory=structlog.PrintLoggerFactory(sys.stderr),
+            # sys.stderr looked up per logger, not bound now: an in-process caller (a test
+            # runner) may swap it for one it closes later.
+            logger_factory=lambda *_: structlog.PrintLogger(sys.stderr),
             wrapper_class=structlog.make_filtering_bound_logger(30),
         )
 

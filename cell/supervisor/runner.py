@@ -40,6 +40,9 @@ class JobRunner:
     async def run(self) -> None:
         control = self.ctx.steps.control
         started = time.perf_counter()
+        if self.reinitialise:
+            await self.steps.checkpoint()  # out of Unholding: a hold is allowed from here
+            await self._empty_fingers()
         if control.state is State.STARTING or self.reinitialise:
             await self.steps.run("initialise", self._initialise)
         if control.state is State.STARTING:
@@ -68,6 +71,26 @@ class JobRunner:
         devices.arm_pose = await devices.call("arm", lambda: arm.move_joints(target))
         devices.arm_joints = home
         return {"initialised": names, "retreated_from_z_mm": retreated_from}
+
+    async def _empty_fingers(self) -> None:
+        """A restarted job whose gripper still holds a part (the service died in transport or
+        at a place): homing the fingers would drop it wherever the arm is, and where the part
+        belongs is unknown, so the operator takes it out before anything moves."""
+        devices = self.ctx.devices
+        await devices.wait_connected(["gripper"])
+        while True:
+            state = await devices.refresh_gripper()
+            touching = [f for f, on in zip("ABC", state.tactile, strict=False) if on]
+            if not touching:
+                return
+            await self.steps.hold(
+                HoldRequired(
+                    "gripper_holding",
+                    f"the gripper still holds a part (tactile contact on {', '.join(touching)})"
+                    ": take it out of the fingers, then resume",
+                    ("done",),
+                )
+            )
 
     async def _retreat_up(self) -> float | None:
         """Straight up to the transfer height when the arm stands lower (a restarted job:

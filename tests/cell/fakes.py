@@ -210,7 +210,9 @@ class FakeGripper:
             self.world.fixture.append(held)
 
     async def state(self) -> GripperState:
-        return GripperState((10.0, 10.0, 10.0), self.config, (False,) * 3, True)
+        return GripperState(
+            (10.0, 10.0, 10.0), self.config, (self.world.held is not None,) * 3, True
+        )
 
     async def stop(self) -> None:
         self.world.stops.append("gripper")

@@ -264,3 +264,33 @@ async def test_a_restart_among_the_parts_goes_straight_up_before_homing(tmp_path
         assert initialise.outputs["retreated_from_z_mm"] == pytest.approx(low[2], abs=0.1)
     finally:
         await second.service.close()
+
+
+async def test_a_restart_with_a_part_in_the_fingers_holds_before_anything_moves(
+    tmp_path: Path,
+) -> None:
+    world = plain_world()
+    job_id = await crash_at(tmp_path, world, "midpoint", "fix_shaft")
+    assert world.held == "shaft"
+
+    second = await open_cell(tmp_path, world)
+    try:
+        moves = world.moves
+        with second.bus.subscribe() as sub:
+            await second.supervisor.command(job_id, "unhold", *OP)
+            prompt = await wait_event(sub, prompt_opened(job_id))
+            assert prompt.data["kind"] == "gripper_holding"
+            assert prompt.data["text"] == (
+                "the gripper still holds a part (tactile contact on A, B, C): take it out of "
+                "the fingers, then resume"
+            )
+            await wait_event(sub, state_is(job_id, "Held"))
+            assert world.moves == moves  # held before the arm or the fingers moved
+            # The operator takes the shaft out and lays it back in its subregion.
+            world.held = None
+            world.place_part("shaft", "POS1", Orientation.LYING)
+            await second.supervisor.answer_prompt(job_id, prompt.data["prompt_id"], "done", *OP)
+            await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
+        assert world.output == ["assembly"]
+    finally:
+        await second.service.close()
