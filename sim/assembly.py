@@ -4,12 +4,14 @@ Physics does the work: bores are real holes, so a gear goes down the shaft only 
 bore is over it. Three rules stand in for what 0.25 mm clearances, chamfers and press fits
 do that a 1/240 s rigid-body step cannot resolve on its own:
 
-- chamfer guidance: a gear whose bore meets the shaft's tip with its axis within
-  clearance + chamfer of the shaft's (and not tilted beyond what the clearance allows) is
-  centred on it, as the chamfers' cam action would (a held gear shifts in the fingers);
-- sliding: a free gear whose bore is around the shaft (below its tip, coaxial within the
-  clearance) is kept coaxial as it slides: a bore on a shaft cannot tilt further, and the
-  contact solver would otherwise wedge it mid-way;
+- chamfer guidance: a gear whose bore's leading edge meets the shaft's tip (within this
+  step) within clearance + chamfers of the shaft's axis, and not tilted beyond what the
+  clearance allows, is put on the axis, as the chamfers' cam action would (a held gear
+  shifts in the fingers and is gripped where it now is);
+- sliding: a gear whose bore is around the shaft (below its tip, coaxial within the
+  clearance) is kept coaxial as it slides, held or free: a bore on a shaft cannot tilt
+  further, and the contact solver would otherwise wedge it mid-way (a held one wedged at
+  the arm's speed slips up in the fingers and is jammed by the palm);
 - seating: a gear at rest on its seat (the base, or a gear seated before it), coaxial within
   the clearance, is fixed to the shaft, so the assembly moves as one when it is carried;
 - pin: a free pin lying through the cross-hole (aligned, centred) is fixed to the shaft.
@@ -34,7 +36,7 @@ import structlog
 
 from drivers.rapid.irb140 import quat_from_matrix
 from sim import assembly_geometry as ag
-from sim.attachments import Attachments, shift_child
+from sim.attachments import Attachments, refix, shift_child
 from sim.models.urdf import MM
 from sim.part_dims import GearDims
 from sim.settings import AssemblySettings
@@ -53,6 +55,18 @@ def _rotation_onto(a: ag.Matrix, b: ag.Matrix) -> ag.Matrix:
     angle = math.atan2(s, c)
     result: ag.Matrix = np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
     return result
+
+
+def _entry_offset(rel: ag.AxisRelation, g: GearDims) -> float:
+    """Where the bore's leading edge (its face toward the shaft's base) lies along the
+    gear's own axis from its frame: what meets the shaft's tip first."""
+    return 0.0 if rel.same_direction else g.height
+
+
+def _lateral_mm(s_matrix: ag.Matrix, point: ag.Matrix) -> float:
+    a = s_matrix[:3, 2]
+    d = point - s_matrix[:3, 3]
+    return float(np.linalg.norm(d - float(d @ a) * a))
 
 
 GEAR_KINDS = ("small_gear", "big_gear")
@@ -131,7 +145,7 @@ class AssemblyRules:
                     if part.kind == "pin":
                         apart = self._pin(shaft.name, s_matrix, part.name)
                     else:
-                        apart = self._gear(shaft.name, s_matrix, part.name, part.kind)
+                        apart = self._gear(shaft.name, s_matrix, part.name, part.kind, dt)
                 if apart:
                     self._apart[pair] = key
                 else:
@@ -151,7 +165,7 @@ class AssemblyRules:
             self._com_mm[body] = math.hypot(*com) / MM
         return self._com_mm[body]
 
-    def _gear(self, shaft: str, s_matrix: ag.Matrix, name: str, kind: str) -> bool:
+    def _gear(self, shaft: str, s_matrix: ag.Matrix, name: str, kind: str, dt: float) -> bool:
         """Apply the rules to one gear; True if they would do nothing again while neither
         body moves and the holds stay as they are."""
         w, s = self._world, self._settings
@@ -163,55 +177,71 @@ class AssemblyRules:
                 # The gripper took the gear again: it comes off the shaft only as physics lets it.
                 self._attachments.detach(seat)
             return False
-        rel = ag.relation(s_matrix, w.part_matrix(name))
+        g_matrix = w.part_matrix(name)
+        rel = ag.relation(s_matrix, g_matrix)
         if rel.tilt_deg > ag.max_tilt_deg(g, w.dims) + s.slack_deg:
             return True
         on_tol = ag.on_shaft_lateral_tolerance(g, w.dims) + s.slack_mm
+        guide = ag.guide_lateral_tolerance(g, w.dims)
+        lead = ag.lead_in(g, w.dims)
         lower = ag.lower_face(rel, g)
         tip = w.dims.shaft.length
-        if held:
-            # Held: only the lead-in acts (the part shifts in the fingers as it meets the
-            # chamfer); sliding and seating happen once the fingers let go.
-            guide = ag.guide_lateral_tolerance(g, w.dims)
-            # The grasp constraint moves the part over a few steps, so the shift starts a
-            # little above the tip (an arm at 500 mm/s crosses the chamfer in one step).
-            at_tip = tip - 2.0 <= lower <= tip + 10.0
-            if s.slack_mm < rel.lateral_mm <= guide and at_tip:
-                self._centre(shaft, s_matrix, name, rel, held=True)
-                return False
-            if at_tip and guide < rel.lateral_mm < g.diameter / 2 and name not in self._missed:
-                tip_point = s_matrix[:3, 3] + s_matrix[:3, 2] * tip
-                # Once per approach: what an integrator needs to know when a gear jams.
-                self._missed.add(name)
-                log.warning(
-                    "sim.bore_misses_shaft",
+        entry = _entry_offset(rel, g)
+        entry_lateral = _lateral_mm(s_matrix, g_matrix[:3, 3] + g_matrix[:3, 2] * entry)
+        # The bore's leading edge is on the chamfers, or reaches them within this step (an
+        # arm at 500 mm/s crosses the 1.5 mm lead-in in less than one step).
+        closing = max(0.0, -self._axial_speed_mm_s(w.parts[name].body, s_matrix)) * dt
+        at_tip = tip - lead <= lower <= tip + closing + s.slack_mm
+        if at_tip and entry_lateral <= guide:
+            # The chamfers cam the bore onto the shaft (a held gear shifts in the fingers).
+            if entry_lateral > s.slack_mm or rel.tilt_deg > s.slack_deg:
+                log.info(
+                    "sim.chamfer_guides",
                     gear=name,
-                    lateral_mm=round(rel.lateral_mm, 3),
-                    guide_mm=round(guide, 3),
-                    lower_face_mm=round(lower, 2),
-                    shaft_tip_mm=[round(float(v), 2) for v in tip_point[:2]],
-                    gear_mm=[round(float(v), 2) for v in w.part_matrix(name)[:2, 3]],
+                    shaft=shaft,
+                    lateral_mm=round(entry_lateral, 3),
+                    tilt_deg=round(rel.tilt_deg, 2),
+                    held=held,
                 )
-            if not at_tip:
-                self._missed.discard(name)
-            return True
-        lead = ag.lead_in(g, w.dims)
+                self._onto_axis(shaft, s_matrix, name, entry, held)
+            return False
         if rel.lateral_mm <= on_tol and lower < tip - lead:
             seats = self._seats(shaft, s_matrix, name)
             level, below = min(seats, key=lambda seat: abs(lower - seat[0]))
-            if abs(lower - level) <= s.seat_contact_mm:
+            if not held and abs(lower - level) <= s.seat_contact_mm:
                 if self._resting_on(name, below):
                     self._attachments.attach(shaft, name, w.parts[shaft].body, -1, 1e4)
                     log.info(
                         "sim.gear_seated", gear=name, shaft=shaft, lower_face_mm=round(lower, 2)
                     )
             elif lower > max(seat[0] for seat in seats) + 2.0:
-                # Above its seat the bore guides it; near the seat the contacts take over.
-                self._slide(s_matrix, name)
+                # Above its seat the bore guides it, held or free (a held gear slides in the
+                # fingers rather than wedge); near the seat the contacts take over.
+                self._onto_axis(shaft, s_matrix, name, 0.0, held)
             return False
-        guided = on_tol < rel.lateral_mm <= ag.guide_lateral_tolerance(g, w.dims)
-        if guided and tip - 2.0 * lead - 2.0 <= lower <= tip + 1.0:
-            self._centre(shaft, s_matrix, name, rel, held=False)
+        if held:
+            near_tip = tip - lead <= lower <= tip + 10.0
+            if near_tip and guide < entry_lateral < g.diameter / 2 and name not in self._missed:
+                tip_point = s_matrix[:3, 3] + s_matrix[:3, 2] * tip
+                # Once per approach: what an integrator needs to know when a gear jams.
+                self._missed.add(name)
+                log.warning(
+                    "sim.bore_misses_shaft",
+                    gear=name,
+                    lateral_mm=round(entry_lateral, 3),
+                    guide_mm=round(guide, 3),
+                    lower_face_mm=round(lower, 2),
+                    shaft_tip_mm=[round(float(v), 2) for v in tip_point[:2]],
+                    gear_mm=[round(float(v), 2) for v in g_matrix[:2, 3]],
+                )
+            if not near_tip:
+                self._missed.discard(name)
+            return True
+        # A free bore that passed the chamfers off the axis within one step: they would
+        # have guided it.
+        guided = on_tol < rel.lateral_mm <= guide
+        if guided and tip - 2.0 * lead - 2.0 <= lower < tip - lead:
+            self._onto_axis(shaft, s_matrix, name, entry, held)
             return False
         return True
 
@@ -243,45 +273,50 @@ class AssemblyRules:
         )
         return sum(float(c[9]) for c in contacts) > 0.0
 
-    def _slide(self, s_matrix: ag.Matrix, name: str) -> None:
-        """A gear on the shaft slides along it: the bore keeps it coaxial (no wedging)."""
+    def _axial_speed_mm_s(self, body: int, s_matrix: ag.Matrix) -> float:
+        """Velocity along the shaft's axis (base to tip positive)."""
+        v, _ = p.getBaseVelocity(body, physicsClientId=self._world.client)
+        return float(np.asarray(v) @ s_matrix[:3, 2]) / MM
+
+    def _onto_axis(
+        self, shaft: str, s_matrix: ag.Matrix, name: str, pivot_mm: float, held: bool
+    ) -> None:
+        """Put a gear's axis on the shaft's: turned about, and shifted by, the point
+        `pivot_mm` along its own axis from its frame (what the bore or the chamfers do).
+
+        A free gear keeps its speed along the shaft and no other; a held one keeps its
+        motion with the hand and is gripped where it now is (it shifted in the fingers).
+        """
         w = self._world
         c = w.client
         body = w.parts[name].body
+        shaft_body = w.parts[shaft].body
         a = s_matrix[:3, 2]
         g_matrix = w.part_matrix(name)
         z = g_matrix[:3, 2]
-        target = a if float(z @ a) > 0 else -a
-        rotation = _rotation_onto(z, target) @ g_matrix[:3, :3]
-        axial = float((g_matrix[:3, 3] - s_matrix[:3, 3]) @ a)
-        origin = s_matrix[:3, 3] + a * axial
-        velocity, _ = p.getBaseVelocity(body, physicsClientId=c)
-        along = float(np.asarray(velocity) @ a)
+        rotation = _rotation_onto(z, a if float(z @ a) > 0 else -a) @ g_matrix[:3, :3]
+        pivot = g_matrix[:3, 3] + z * pivot_mm
+        on_axis = s_matrix[:3, 3] + a * float((pivot - s_matrix[:3, 3]) @ a)
+        origin = on_axis - rotation[:3, 2] * pivot_mm
+        velocity, spin = p.getBaseVelocity(body, physicsClientId=c)
         w.set_body_pose(
             body, (float(origin[0]), float(origin[1]), float(origin[2])), quat_from_matrix(rotation)
         )
-        p.resetBaseVelocity(body, list(a * along), [0.0, 0.0, 0.0], physicsClientId=c)
-
-    def _centre(
-        self, shaft: str, s_matrix: ag.Matrix, name: str, rel: ag.AxisRelation, held: bool
-    ) -> None:
-        w = self._world
-        a = s_matrix[:3, 2]
-        g_matrix = w.part_matrix(name)
-        d = g_matrix[:3, 3] - s_matrix[:3, 3]
-        radial = d - float(d @ a) * a
-        offset = (-float(radial[0]), -float(radial[1]), -float(radial[2]))
-        log.info("sim.chamfer_guides", gear=name, shaft=shaft, lateral_mm=round(rel.lateral_mm, 3))
-        attachment = self._attachments.find("gripper", name) if held else None
-        if attachment is not None:
-            shift_child(w, attachment, offset)
+        # Coaxial, the bore touches the shaft nowhere. PyBullet keeps a contact point until
+        # the bodies part by its breaking threshold (about 0.5 mm at these sizes, twice the
+        # clearance), so points left from the bore brushing the shaft's rim or cross-hole
+        # would hold the gear up where nothing touches it: they are dropped (switching the
+        # pair's contacts off and on), and the next step finds whatever really touches.
+        p.setCollisionFilterPair(body, shaft_body, -1, -1, 0, physicsClientId=c)
+        p.setCollisionFilterPair(body, shaft_body, -1, -1, 1, physicsClientId=c)
+        if not held:
+            along = float(np.asarray(velocity) @ a)
+            p.resetBaseVelocity(body, list(a * along), [0.0, 0.0, 0.0], physicsClientId=c)
             return
-        pos, quat = w.part_pose(name)
-        w.set_body_pose(
-            w.parts[name].body,
-            (pos[0] + offset[0], pos[1] + offset[1], pos[2] + offset[2]),
-            quat,
-        )
+        p.resetBaseVelocity(body, velocity, spin, physicsClientId=c)
+        attachment = self._attachments.find("gripper", name)
+        if attachment is not None:
+            refix(w, attachment)
 
     def _pin(self, shaft: str, s_matrix: ag.Matrix, name: str) -> bool:
         """Apply the rules to one pin; True as `_gear`."""

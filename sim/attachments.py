@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any
 
 import pybullet as p
 import structlog
@@ -38,13 +39,7 @@ class Attachments:
         c = w.client
         child = w.parts[part].body
         w.wake(child)
-        if parent_link >= 0:
-            state = p.getLinkState(
-                parent_body, parent_link, computeForwardKinematics=True, physicsClientId=c
-            )
-            ppos, porn = state[0], state[1]
-        else:
-            ppos, porn = p.getBasePositionAndOrientation(parent_body, physicsClientId=c)
+        ppos, porn = _com_frame(c, parent_body, parent_link)
         cpos, corn = p.getBasePositionAndOrientation(child, physicsClientId=c)
         inv_pos, inv_orn = p.invertTransform(ppos, porn)
         rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, cpos, corn)
@@ -121,6 +116,40 @@ def contact_forces(world: World, body: int, links: Iterable[int]) -> dict[int, d
             continue
         on_link[other] = on_link.get(other, 0.0) + float(contact[9])
     return forces
+
+
+def _com_frame(client: int, body: int, link: int) -> tuple[Any, Any]:
+    """A body link's centre-of-mass frame (what constraint frames are relative to)."""
+    if link >= 0:
+        state = p.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=client)
+        return state[0], state[1]
+    pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=client)
+    return pos, orn
+
+
+def refix(world: World, attachment: Attachment) -> None:
+    """Fix an attached part to its holder in their current relative pose: the part was moved
+    within the holder's compliance (a gear the shaft's chamfer and bore shift in the fingers)
+    and the constraint now holds it there instead of pulling it back."""
+    c = world.client
+    info = p.getConstraintInfo(attachment.constraint, physicsClientId=c)
+    parent_body, parent_link = int(info[0]), int(info[1])
+    ppos, porn = _com_frame(c, parent_body, parent_link)
+    # The parent's frame stays; the child's frame becomes wherever the parent's now lies in
+    # the child's centre-of-mass frame (frames are relative to the COM frames, as in attach).
+    frame_pos, frame_orn = p.multiplyTransforms(ppos, porn, info[6], info[8])
+    cpos, corn = p.getBasePositionAndOrientation(
+        world.parts[attachment.part].body, physicsClientId=c
+    )
+    inv_pos, inv_orn = p.invertTransform(cpos, corn)
+    pivot, orientation = p.multiplyTransforms(inv_pos, inv_orn, frame_pos, frame_orn)
+    p.changeConstraint(
+        attachment.constraint,
+        jointChildPivot=pivot,
+        jointChildFrameOrientation=orientation,
+        maxForce=info[10],
+        physicsClientId=c,
+    )
 
 
 def shift_child(

@@ -42,9 +42,6 @@ def horizontal_perpendicular(axis: np.ndarray) -> float:
     return math.atan2(axis[1], axis[0]) + math.pi / 2
 
 
-# Known to fail in some runs (a held small gear can jam on the shaft tip); it is kept
-# running so a pass shows as XPASS, and is made strict once the mount is reliable.
-@pytest.mark.xfail(reason="the small gear jams on the shaft tip in some runs", strict=False)
 async def test_manual_sequence_builds_the_assembly() -> None:
     async with SimCell(ephemeral_settings(), builtin_scenario("plain"), seed=3) as cell:
         truth = cell.truth
