@@ -139,6 +139,16 @@ class MotionSettings(_Section):
         description="The cross-hole axis within this of the pin's line needs no more turning "
         "(the pin then follows the hole as measured; the hole allows 1.8 deg of tilt).",
     )
+    read_back_at_target_mm: float = Field(
+        default=0.1,
+        gt=0,
+        description="After a lost arm link, a pose read back within this of the step's "
+        "target (and within read_back_at_target_deg, same configuration) means the IRC5 "
+        "finished the move: it is not sent again.",
+    )
+    read_back_at_target_deg: float = Field(
+        default=0.1, gt=0, description="The orientation half of that test."
+    )
     pin_hole_turns: int = Field(
         default=3,
         ge=1,

@@ -124,8 +124,36 @@ class OperationCycle:
                 ("retry",),
             ) from exc
 
+    def _done_while_lost(
+        self, position: tuple[float, ...], quaternion: tuple[float, ...], config: tuple[int, ...]
+    ) -> Pose | None:
+        """The pose read back after a lost link, if it shows this motion finished (the IRC5
+        completes a move it was sent): then it is not sent again. Consumed by the first
+        motion after the read-back, whatever the answer."""
+        devices = self.ctx.devices
+        pose, devices.arm_read_back = devices.arm_read_back, None
+        if pose is None:
+            return None
+        s = self.ctx.settings.supervisor.motion
+        off_mm = math.dist(pose.position_mm, position)
+        off_deg = irb140.quat_angle_deg(pose.quaternion, quaternion)
+        done = (
+            off_mm <= s.read_back_at_target_mm
+            and off_deg <= s.read_back_at_target_deg
+            and tuple(pose.config) == tuple(config)
+        )
+        log.info(
+            "arm_read_back_judged", done=done, off_mm=round(off_mm, 3), off_deg=round(off_deg, 3)
+        )
+        return pose if done else None
+
     async def _joints(self, joints: tuple[float, ...]) -> Pose:
         arm = self.ctx.devices.devices.arm
+        flange = irb140.forward(joints)
+        done = self._done_while_lost(flange.position_mm, flange.quaternion, flange.config)
+        if done is not None:
+            self.ctx.devices.arm_joints = joints
+            return done
         target = JointTarget(joints)  # type: ignore[arg-type]
         pose: Pose = await self.ctx.devices.call("arm", lambda: arm.move_joints(target))
         self.ctx.devices.arm_pose = pose
@@ -153,6 +181,10 @@ class OperationCycle:
                 ("retry",),
             )
         configured = Pose(target.position_mm, target.quaternion, irb140.configuration(joints))
+        done = self._done_while_lost(target.position_mm, target.quaternion, configured.config)
+        if done is not None:
+            self.ctx.devices.arm_joints = joints
+            return done
         pose: Pose = await self.ctx.devices.call("arm", lambda: arm.move_linear(configured))
         self.ctx.devices.arm_pose = pose
         self.ctx.devices.arm_joints = joints

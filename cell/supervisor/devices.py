@@ -284,6 +284,9 @@ class DeviceManager:
         self._connect_locks = {name: asyncio.Lock() for name, _ in devices.items()}
         self.arm_pose: Pose | None = None
         self.arm_joints: tuple[float, ...] | None = None
+        self.arm_read_back: Pose | None = None
+        """Where the arm was read to be after its link was lost mid-motion, until the next
+        motion primitive has decided from it whether that motion still needs sending."""
         self.gripper_state: GripperState | None = None
         self.fixture_state: FixtureState | None = None
         self.last_frame: Frame | None = None
@@ -327,6 +330,10 @@ class DeviceManager:
             await self._mapped(name, lambda: self._settle(name))
         if name in ("arm", "fixture") and (self._gripper.grasped or self._gripper.grip):
             await self._check_grip(name)
+        if name == "arm":
+            # Whatever this command does, a pose read back before it no longer says where
+            # the arm is.
+            self.arm_read_back = None
         return await self._mapped(name, action)
 
     async def _mapped(self, name: str, action: Callable[[], Awaitable[T]]) -> T:

@@ -25,7 +25,10 @@ class DeviceLost(Exception):
     """A device's connection dropped or it stopped answering: the job suspends."""
 
     def __init__(self, device: str, detail: str, outcome_unknown: bool = False) -> None:
-        note = " (the last command may have been executed)" if outcome_unknown else ""
+        # The drivers' outcome-unknown errors say so themselves; the note is for those that
+        # do not.
+        unsaid = "outcome unknown" not in detail and "may have been executed" not in detail
+        note = " (the last command may have been executed)" if outcome_unknown and unsaid else ""
         super().__init__(f"{device}: {detail}{note}")
         self.device = device
         self.detail = detail

@@ -23,6 +23,7 @@ from cell.store.store import Store
 from cell.supervisor.control import JobControl
 from cell.supervisor.devices import DeviceFault, DeviceManager
 from cell.supervisor.errors import DeviceLost, HoldRequired, JobEnded
+from drivers.rapid import irb140
 
 log = structlog.get_logger(__name__)
 
@@ -199,6 +200,18 @@ class StepRunner:
             # The motion's outcome is unknown: read where the arm really is before the step
             # (whose targets are absolute) runs again.
             pose = await self.devices.refresh_arm()
+            self.devices.arm_read_back = pose
+            try:
+                self.devices.arm_joints = tuple(
+                    irb140.inverse(
+                        pose.position_mm,
+                        pose.quaternion,
+                        seed=self.devices.arm_joints,
+                        config=pose.config,
+                    )
+                )
+            except irb140.UnreachableError:
+                self.devices.arm_joints = None  # the next path is planned from IK alone
             await self.event(
                 "device",
                 {"device": "arm", "recovered": True, "position_mm": list(pose.position_mm)},

@@ -249,7 +249,9 @@ class HttpCamera:
             response = await client.get(path)
             response.raise_for_status()
         except httpx.HTTPError as exc:
-            raise CameraError(f"camera {self.name!r}: GET {self.base_url}{path}: {exc}") from exc
+            # httpx's timeouts carry no text: name the exception then.
+            what = str(exc) or type(exc).__name__
+            raise CameraError(f"camera {self.name!r}: GET {self.base_url}{path}: {what}") from exc
         return response
 
     async def _fetch_intrinsics(self, client: httpx.AsyncClient) -> Intrinsics:

@@ -45,6 +45,11 @@ class World:
     pin_in_holder: bool = True
     flange: tuple[float, float, float] = (450.0, 0.0, 647.0)
     tool_z: tuple[float, float, float] = (0.0, 0.0, -1.0)
+    arm_orientation: tuple[tuple[float, float, float, float], tuple[int, int, int, int]] = (
+        (0.0, 1.0, 0.0, 0.0),
+        (0, 0, 0, 0),
+    )
+    """The flange's quaternion and configuration, as the arm reports them."""
     grasp_failures: int = 0
     """Grasps still to fail (closing on air) before they work again."""
     drop_arm_after: int | None = None
@@ -118,6 +123,7 @@ class FakeArm:
         await self._motion()
         flange = irb140.forward(target.degrees)
         self._at(flange.position_mm, flange.quaternion)
+        self.world.arm_orientation = (flange.quaternion, flange.config)
         self.world.trail.append(("joints", flange.position_mm))
         return Pose(flange.position_mm, flange.quaternion, flange.config)
 
@@ -129,6 +135,7 @@ class FakeArm:
     async def move_linear(self, target: Pose) -> Pose:
         await self._motion()
         self._at(target.position_mm, target.quaternion)
+        self.world.arm_orientation = (target.quaternion, target.config)
         self.world.trail.append(("linear", target.position_mm))
         return target
 
@@ -138,7 +145,7 @@ class FakeArm:
     async def current_pose(self) -> Pose:
         if not self._connected:
             raise ConnectionError("arm not connected")
-        return Pose(self.world.flange, (0.0, 1.0, 0.0, 0.0))
+        return Pose(self.world.flange, *self.world.arm_orientation)
 
     async def home(self) -> Pose:
         return await self.move_joints(JointTarget((0.0, 0.0, 0.0, 0.0, 30.0, 0.0)))

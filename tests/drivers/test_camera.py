@@ -47,6 +47,8 @@ class FakeCameraServer:
     image: npt.NDArray[np.uint8]
     sim_time: float = 12.5
     frame_status: int = 200
+    stall_frames: bool = False
+    """Answer /frame never (a camera server that hangs)."""
     requests: list[str] = field(default_factory=list)
     server: asyncio.Server | None = None
 
@@ -66,6 +68,8 @@ class FakeCameraServer:
             body = json.dumps(INTRINSICS).encode()
             headers["Content-Type"] = "application/json"
         elif path == "/frame":
+            if self.stall_frames:
+                await asyncio.Event().wait()
             ok, png = cv2.imencode(".png", self.image)
             assert ok
             body = png.tobytes()
@@ -113,6 +117,16 @@ async def test_http_camera_errors_name_the_request(camera_server: FakeCameraServ
     camera = HttpCamera(HttpCameraSettings(port=camera_server.port))
     await camera.connect()
     with pytest.raises(CameraError, match=r"GET .*/frame.*503"):
+        await camera.grab()
+    await camera.close()
+
+
+async def test_http_camera_timeout_names_what_timed_out(camera_server: FakeCameraServer) -> None:
+    camera_server.stall_frames = True
+    camera = HttpCamera(HttpCameraSettings(port=camera_server.port, timeout_s=0.2))
+    await camera.connect()
+    # httpx's timeouts have no text of their own: the error still says what happened.
+    with pytest.raises(CameraError, match=r"GET .*/frame: ReadTimeout$"):
         await camera.grab()
     await camera.close()
 

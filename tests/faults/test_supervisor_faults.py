@@ -9,6 +9,7 @@ the lost link left unknown is read back, never re-sent blindly.
 
 from __future__ import annotations
 
+import itertools
 import json
 from collections.abc import AsyncIterator, Awaitable, Callable
 from dataclasses import dataclass
@@ -222,6 +223,27 @@ async def test_arm_half_open_during_a_move_suspends_and_reads_the_pose_back(
     await r.completes()
     arm_after = [s.command for s in faults.sent[at + 1 :] if s.device == "arm"]
     assert arm_after[0] == "current_pose"
+    # The IRC5 finished the move while the link was down (ran=True): the pose read back is
+    # its target, so it is not sent again (a re-send would reach the same place twice).
+    trail = r.cell.world.trail
+    assert all(a != b for a, b in itertools.pairwise(trail)), trail
+
+
+async def test_arm_move_lost_unfinished_is_sent_again_from_the_read_back(
+    run: Callable[..., object],
+) -> None:
+    faults = Faults()
+    fault = faults.inject(Fault("arm", "move_linear", "half_open", skip=3, ran=False))
+    r: Run = await run(faults)  # type: ignore[misc]
+    await r.reaches("Suspended")
+    at = fired(fault)
+    reached = len(r.cell.world.trail)
+    faults.restore("arm")
+    await r.completes()
+    arm_after = [s.command for s in faults.sent[at + 1 :] if s.device == "arm"]
+    assert arm_after[:2] == ["current_pose", "move_linear"]
+    # The move that never ran is the next place the arm reaches.
+    assert r.cell.world.trail[reached][0] == "linear"
 
 
 async def test_camera_stall_suspends_and_resumes(run: Callable[..., object]) -> None:
