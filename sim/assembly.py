@@ -69,6 +69,15 @@ def _lateral_mm(s_matrix: ag.Matrix, point: ag.Matrix) -> float:
     return float(np.linalg.norm(d - float(d @ a) * a))
 
 
+def _drop_stale_contacts(client: int, body: int, shaft: int) -> None:
+    """PyBullet keeps a contact point until the bodies part by its breaking threshold (about
+    0.5 mm at these sizes, twice the bore's clearance): points left from a bore brushing the
+    shaft's rim or cross-hole hold a gear up where nothing touches it. Switching the pair's
+    contacts off and on drops them; the next step finds whatever really touches."""
+    p.setCollisionFilterPair(body, shaft, -1, -1, 0, physicsClientId=client)
+    p.setCollisionFilterPair(body, shaft, -1, -1, 1, physicsClientId=client)
+
+
 GEAR_KINDS = ("small_gear", "big_gear")
 
 _PairKey = tuple[object, ...]
@@ -208,16 +217,25 @@ class AssemblyRules:
         if rel.lateral_mm <= on_tol and lower < tip - lead:
             seats = self._seats(shaft, s_matrix, name)
             level, below = min(seats, key=lambda seat: abs(lower - seat[0]))
+            body = w.parts[name].body
+            at_rest = self._speed_mm_s(body) < s.at_rest_mm_s
             if not held and abs(lower - level) <= s.seat_contact_mm:
                 if self._resting_on(name, below):
                     self._attachments.attach(shaft, name, w.parts[shaft].body, -1, 1e4)
                     log.info(
                         "sim.gear_seated", gear=name, shaft=shaft, lower_face_mm=round(lower, 2)
                     )
+                elif at_rest:
+                    # At its seat's height but not on the part below: held up by contact
+                    # points left from the bore brushing the shaft.
+                    _drop_stale_contacts(w.client, body, w.parts[shaft].body)
             elif lower > max(seat[0] for seat in seats) + 2.0:
                 # Above its seat the bore guides it, held or free (a held gear slides in the
                 # fingers rather than wedge); near the seat the contacts take over.
                 self._onto_axis(shaft, s_matrix, name, 0.0, held)
+            elif not held and lower > level and at_rest:
+                # Come to rest just above its seat, coaxial: on stale points, not on anything.
+                _drop_stale_contacts(w.client, body, w.parts[shaft].body)
             return False
         if held:
             near_tip = tip - lead <= lower <= tip + 10.0
@@ -302,13 +320,8 @@ class AssemblyRules:
         w.set_body_pose(
             body, (float(origin[0]), float(origin[1]), float(origin[2])), quat_from_matrix(rotation)
         )
-        # Coaxial, the bore touches the shaft nowhere. PyBullet keeps a contact point until
-        # the bodies part by its breaking threshold (about 0.5 mm at these sizes, twice the
-        # clearance), so points left from the bore brushing the shaft's rim or cross-hole
-        # would hold the gear up where nothing touches it: they are dropped (switching the
-        # pair's contacts off and on), and the next step finds whatever really touches.
-        p.setCollisionFilterPair(body, shaft_body, -1, -1, 0, physicsClientId=c)
-        p.setCollisionFilterPair(body, shaft_body, -1, -1, 1, physicsClientId=c)
+        # Coaxial, the bore touches the shaft nowhere.
+        _drop_stale_contacts(c, body, shaft_body)
         if not held:
             along = float(np.asarray(velocity) @ a)
             p.resetBaseVelocity(body, list(a * along), [0.0, 0.0, 0.0], physicsClientId=c)

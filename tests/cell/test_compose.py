@@ -24,11 +24,13 @@ import websockets
 import yaml
 
 # The services start and run the job (processes, environment, ports, API all work); the
-# job itself needs the whole assembly to succeed in the emulator, which the pin does not yet.
+# job itself needs the whole assembly to succeed in the emulator, which the pin does not on
+# every run yet; kept running so a pass shows as XPASS.
 pytestmark = [
     pytest.mark.slow,
     pytest.mark.xfail(
-        reason="the job needs the pin insertion, not reliable in the emulator yet", strict=False
+        reason="the emulated pin misses the cross-hole in about one run in eight (README)",
+        strict=False,
     ),
 ]
 

@@ -25,13 +25,22 @@ async def demo(tmp_path: Path, scenario: str, seed: int) -> DemoResult:
     return await run_demo(settings, Console(quiet=True))
 
 
-def completed_or_xfail(result: DemoResult) -> None:
-    """The decisions above are asserted strictly; the physical end of the run is not yet
-    reliable (README, "Status against the emulated cell"): report it as an expected
-    failure with what stopped it, and check the ground truth whenever it does complete."""
-    if result.state != "Complete":
-        # The last prompt is what stopped it (the scripted operator aborts what it cannot do).
-        pytest.xfail(f"ended {result.state}: {result.prompts[-1]}")
+PIN_MISS = "insert_pin: placement check failed"
+"""What stops a run when the emulated pin misses the cross-hole (README, "Status against
+the emulated cell": about one run in eight)."""
+
+
+def completed(result: DemoResult) -> None:
+    """Complete, and the sim's ground truth confirms the assembly. The one end still
+    reported as an expected failure is the known pin miss, named as such: held at the pin's
+    placement check, or (its check fooled by a pin lying across the hole) the pin alone
+    missing from the finished assembly. Any other end fails the test."""
+    failed = [line for line in result.truth.splitlines() if line.startswith("[FAIL]")]
+    if result.state != "Complete" and result.prompts[-1].startswith(PIN_MISS):
+        pytest.xfail(f"the emulated pin missed the hole: {result.prompts[-1]}")
+    assert result.state == "Complete", (result.state, result.reason, result.prompts)
+    if failed and all("pin through the cross-hole" in line for line in failed):
+        pytest.xfail(f"the pin's check passed a pin that missed the hole: {failed}")
     assert result.assembly_ok, result.truth
 
 
@@ -46,7 +55,7 @@ async def test_plain_scenario_assembles(tmp_path: Path) -> None:
     assert result.sequence == DIRECT
     assert result.prompts[0] == "submit the workpieces"
     assert "turn the gear upside down and place it again" not in result.prompts
-    completed_or_xfail(result)
+    completed(result)
     assert result.prompts == ["submit the workpieces"]
 
 
@@ -56,7 +65,12 @@ async def test_step_up_gear_takes_the_alternative_without_a_prompt(tmp_path: Pat
     assert result.prompts[0] == "submit the workpieces"
     assert "turn the gear upside down and place it again" not in result.prompts
     assert {"grasp", "fixture_fix", "verify"} <= steps_done(result, "fix_small_gear")
-    completed_or_xfail(result)
+    if result.state != "Complete":
+        # Not physically possible in the emulated fixture as modelled: the shaft's body
+        # cannot pass the solid turntable below the fixed gear, and a clearance fit does not
+        # carry the gear through the turn-over (README, "Status against the emulated cell").
+        pytest.xfail(f"step-up route ended {result.state}: {result.prompts[-1]}")
+    completed(result)
     assert result.prompts == ["submit the workpieces"]
 
 
@@ -64,8 +78,7 @@ async def test_missing_part_holds_then_completes(tmp_path: Path) -> None:
     result = await demo(tmp_path, "missing_part", 7)
     assert result.sequence == DIRECT
     assert result.prompts[0] == "submit the workpieces"
-    if "workpiece not found in the workspace: big_gear" not in result.prompts:
-        pytest.xfail(f"ended {result.state} before the big gear's search: {result.prompts[-1]}")
+    assert "workpiece not found in the workspace: big_gear" in result.prompts, result.prompts
     # The scripted operator placed the gear and resumed: the job picked it up.
     assert {"grasp", "place", "release"} <= steps_done(result, "mount_big_gear")
-    completed_or_xfail(result)
+    completed(result)

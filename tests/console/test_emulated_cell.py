@@ -34,7 +34,6 @@ from cell.serve import build_cell_service, embedded_sim, serve_http
 
 RUN_MS = 180_000
 START_S = 180.0
-PLACEMENT_TOLERANCE_MM = 3.0
 
 
 def button(page: Any, name: str) -> Any:
@@ -48,13 +47,7 @@ async def frames(page: Any) -> int:
 @contextlib.asynccontextmanager
 async def emulated_service(tmp: Path, scenario: str) -> AsyncIterator[tuple[Any, str]]:
     """What `flexcell serve --sim` runs, with the test's tokens: (SimCell, base URL)."""
-    # The vision's 1.5 mm concentricity tolerance currently fails the emulated small gear
-    # (seen 1.6-1.9 mm off the axis); this test is about the console, so it allows 3 mm.
-    base = live_settings(
-        tmp,
-        sim={"scenario": scenario, "seed": 3},
-        vision={"placement": {"concentric_tolerance_mm": PLACEMENT_TOLERANCE_MM}},
-    )
+    base = live_settings(tmp, sim={"scenario": scenario, "seed": 3})
     async with embedded_sim(base) as (sim, settings):
         service, vision = await build_cell_service(settings, None, sim)
         try:
@@ -140,8 +133,11 @@ async def first_visit_bytes(browser: Any, url: str) -> int:
 
 @pytest.mark.slow
 # The whole emulated assembly must complete for this run, which it does not yet on every
-# run (see the supervisor's status); kept running so a pass shows as XPASS.
-@pytest.mark.xfail(reason="the emulated assembly does not complete on every run", strict=False)
+# run (the pin); kept running so a pass shows as XPASS.
+@pytest.mark.xfail(
+    reason="the emulated pin misses the cross-hole in about one run in eight (README)",
+    strict=False,
+)
 async def test_operator_assembles_shaft_gear_pin_from_the_console(
     tmp_path: Path, browser: Any, artifacts: Path
 ) -> None:

@@ -281,8 +281,7 @@ async def test_sigkill_mid_motion_comes_back_held_and_resumes(cell: Cell) -> Non
 
 
 @pytest.mark.xfail(
-    reason="assembly completion in the emulated cell is not reliable yet (gear mounting): "
-    "see tests/cell/test_e2e_sim.py",
+    reason="the emulated pin misses the cross-hole in about one run in eight (README)",
     strict=False,
 )
 async def test_sigkill_mid_motion_then_the_assembly_completes(cell: Cell) -> None:

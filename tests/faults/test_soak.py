@@ -43,8 +43,7 @@ async def test_jobs_in_a_row_leak_nothing(tmp_path: Path) -> None:
 
 
 @pytest.mark.xfail(
-    reason="assembly completion in the emulated cell is not reliable yet (gear mounting): "
-    "see tests/cell/test_e2e_sim.py",
+    reason="the emulated pin misses the cross-hole in about one run in eight (README)",
     strict=False,
 )
 async def test_assemblies_in_a_row_complete(tmp_path: Path) -> None:
