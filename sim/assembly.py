@@ -233,8 +233,9 @@ class AssemblyRules:
                 # Above its seat the bore guides it, held or free (a held gear slides in the
                 # fingers rather than wedge); near the seat the contacts take over.
                 self._onto_axis(shaft, s_matrix, name, 0.0, held)
-            elif not held and lower > level and at_rest:
-                # Come to rest just above its seat, coaxial: on stale points, not on anything.
+            elif not held and lower > level and at_rest and not self._resting_on(name, below):
+                # Come to rest just above its seat, coaxial, touching nothing below it: on
+                # stale points, not on anything.
                 _drop_stale_contacts(w.client, body, w.parts[shaft].body)
             return False
         if held:

@@ -193,6 +193,31 @@ class GraspSettings(_Section):
         description="Depth of the pin holder's hole: the pin stands out of it by its length "
         "less this (the emulated cell's holder: 20 mm).",
     )
+    regrasp_closings: int = Field(
+        default=1,
+        ge=0,
+        description="Times the fingers close again, before letting go, after a grasp that left "
+        "a pad without contact while another touches and that pad stopped short of its "
+        "course: it stopped on a touch the part slid away from as the others closed. The "
+        "fingers still touching stop at once; the grasp counts only with every pad touching.",
+    )
+    retry_distinct_mm: float = Field(
+        default=5.0,
+        gt=0,
+        description="A grasp retried after one without contact must differ from every failed "
+        "one, relative to the part, by more than this in gripper centre position (or more "
+        "than `retry_distinct_deg` in yaw): closer, it puts the pads where they were. Half "
+        "the 10 mm between stations along a bar; a gear's fingertip heights (0-4 mm) are one "
+        "grasp; a re-detection of a resting part spreads under 1 mm.",
+    )
+    retry_distinct_deg: float = Field(
+        default=10.0,
+        gt=0,
+        le=180,
+        description="Yaw by which a retried grasp must differ from a failed one at the same "
+        "place on the part: below the 15 deg between yaws on round parts, far above a "
+        "re-detection's yaw spread (under 0.3 deg).",
+    )
     tie_tolerance: float = Field(
         default=1e-6,
         gt=0,

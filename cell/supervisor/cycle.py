@@ -12,7 +12,7 @@ joint move never takes the controller's choice of configuration by surprise.
 from __future__ import annotations
 
 import math
-from collections.abc import Awaitable, Callable
+from collections.abc import Awaitable, Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -24,6 +24,7 @@ import structlog
 from cell.grasp.located import pin_in_holder
 from cell.grasp.model import GraspPlan, GraspPoses, LocatedPart
 from cell.grasp.poses import grasp_poses
+from cell.grasp.retry import TriedGrasp, tried, untried_plan
 from cell.supervisor.context import RunContext
 from cell.supervisor.devices import NoContact
 from cell.supervisor.errors import HoldRequired
@@ -40,7 +41,7 @@ from cell.supervisor.motions import (
 )
 from cell.supervisor.ports import Detection, NoGrasp, View
 from cell.vision.pinhole import inspection_pose
-from drivers.devices.interfaces import FingerConfig, Frame, JointTarget, Pose
+from drivers.devices.interfaces import FingerConfig, Frame, GripperState, JointTarget, Pose
 from drivers.galil.io_map import FINGER_ROTATION_DEG
 from drivers.rapid import irb140
 from drivers.rapid.irb140 import quat_from_matrix
@@ -409,6 +410,7 @@ class OperationCycle:
 
     async def pick_from_table(self, op: Operation, part: Part) -> Pick:
         retries = self.ctx.settings.supervisor.grasp_retries
+        failed: list[TriedGrasp] = []
         for attempt in range(retries + 1):
             detection = await self.search(op, part)
             if part.shape is Shape.DISK:
@@ -420,7 +422,7 @@ class OperationCycle:
                     "turn_over", turn_over_instruction(part.name), ("done",), part.name
                 )
             others = [d.located for n, d in self.ctx.seen.items() if n != part.name]
-            grasp = await self._plan_grasp(op, detection.located, others)
+            grasp = await self._plan_grasp(op, detection.located, others, failed)
             config = grasp.config
             grasped = await self._grasp(
                 op, config, grasp.fingers, grasp.opening_mm, grasp.poses, attempt
@@ -431,6 +433,7 @@ class OperationCycle:
                     frame = self._felt(frame, grasp.poses.grasp, grasped["tactile_centre_mm"])
                 held = Held.at_grasp(part, frame, grasp.poses.grasp)
                 return Pick(held, grasp, detection.located, grasp.poses.lift)
+            failed.append(tried(grasp, detection.located))
         raise HoldRequired(
             "grasp_failed",
             f"grasp of the {part.name} failed {retries + 1} times without tactile contact: "
@@ -448,8 +451,14 @@ class OperationCycle:
         return Frame3(frame.rotation, frame.origin + shift)
 
     async def _plan_grasp(
-        self, op: Operation, located: LocatedPart, others: list[LocatedPart]
+        self,
+        op: Operation,
+        located: LocatedPart,
+        others: list[LocatedPart],
+        failed: Sequence[TriedGrasp] = (),
     ) -> GraspPlan:
+        """The grasp to execute; after grasps without contact (`failed`), the best one unlike
+        each of them, or the best again when every valid candidate was tried."""
         result: list[GraspPlan] = []
 
         async def go() -> dict[str, Any]:
@@ -462,8 +471,17 @@ class OperationCycle:
                     f"no valid grasp for the {located.part}: {exc}; move it clear, then resume",
                     ("retry",),
                 ) from exc
+            retry: dict[str, Any] = {}
+            if failed:
+                untried = untried_plan(plan, located, failed, self.ctx.settings.grasp)
+                retry = {"after_failed": len(failed), "repeats_a_failed_grasp": untried is None}
+                plan = untried or plan
+                log.info(
+                    "grasp_retry_plan", part=located.part, yaw_deg=round(plan.yaw_deg, 2), **retry
+                )
             result.append(plan)
             return {
+                **retry,
                 "config": int(plan.config),
                 "fingers": plan.fingers,
                 "opening_mm": round(plan.opening_mm, 2),
@@ -499,15 +517,24 @@ class OperationCycle:
         await self.move_step("approach", poses.grasp, op)
 
         async def close() -> dict[str, Any]:
-            try:
-                report = await self.ctx.devices.call("gripper", lambda: gripper.grasp(fingers))
-            except NoContact as exc:
-                return {"holding": False, "detail": exc.detail}
+            closings = 0
+            while True:
+                closings += 1
+                try:
+                    report = await self.ctx.devices.call("gripper", lambda: gripper.grasp(fingers))
+                    break
+                except NoContact as exc:
+                    state = await self.ctx.devices.refresh_gripper()
+                    again = closings <= self.ctx.settings.grasp.regrasp_closings
+                    if not (again and self._touch_lost(state, fingers)):
+                        return {"holding": False, "detail": exc.detail, "closings": closings}
+                    log.info("grasp_closing_again", part=op.part, tactile=state.tactile)
             await self.ctx.devices.refresh_gripper()
             # Two pads of three hold a part at rest but lose it in a fast transfer: a grasp
             # counts only when every finger used reports contact.
             out: dict[str, Any] = {
                 "holding": report.holding and all(report.contacts),
+                "closings": closings,
                 "contacts": list(report.contacts),
                 "finger_positions_mm": [round(p, 2) for p in report.finger_positions_mm],
             }
@@ -532,6 +559,18 @@ class OperationCycle:
 
         await self._step("grasp_retreat", let_go, op)
         return None
+
+    def _touch_lost(self, state: GripperState, fingers: int) -> bool:
+        """Whether a grasp that left some pad without contact is worth closing again: the part
+        is in the hand (a pad used touches it) and every pad without contact stopped short of
+        the end of its course, so it stopped on a touch that did not last. The closing program
+        stops each finger at its first touch and never drives it on; a light part that slid
+        off that pad as the other fingers closed leaves it waiting there."""
+        used = range(len(state.tactile) - fingers, len(state.tactile))
+        course = self.ctx.settings.grasp.gripper.finger_course_mm
+        return any(state.tactile[i] for i in used) and all(
+            state.finger_positions_mm[i] < course for i in used if not state.tactile[i]
+        )
 
     async def pick_pin(self, op: Operation, part: Part) -> Pick:
         """The pin, from its holder: a fixed place, so no search (vision cannot see it)."""
