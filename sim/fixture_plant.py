@@ -23,12 +23,16 @@ from drivers.galil.io_map import FIXTURE
 from drivers.rapid.irb140 import quat_from_matrix
 from sim.attachments import Attachment, Attachments, contact_forces
 from sim.models.fixture import JAWS
+from sim.scenario import footprint_radius
 from sim.servo import ServoAxis, ServoTuning
 from sim.servo_plant import ServoPlant
 from sim.settings import FixturePlantSettings
 from sim.world import World
 
 log = structlog.get_logger(__name__)
+
+SQUARED_KINDS = frozenset({"shaft", "small_gear", "big_gear"})
+"""Parts the jaws stand upright on the plate (a pin is never clamped standing)."""
 
 
 class FixturePlant(ServoPlant):
@@ -124,9 +128,10 @@ class FixturePlant(ServoPlant):
     def _square(self, name: str) -> None:
         """Stand a part that rests on the plate upright and centre it on the bearing pairs."""
         w, s = self._world, self._settings
-        radius = self._footprint_radius(w.parts[name].kind)
-        if radius is None or self._attachments.of_part(name):
+        kind = w.parts[name].kind
+        if kind not in SQUARED_KINDS or self._attachments.of_part(name):
             return  # not a part the jaws square, or the fingers still hold it
+        radius = footprint_radius(kind, "standing", w.dims)
         plate = w.link_matrix(w.fixture, w.fixture_links["turntable"])
         to_plate = plate[:3, :3].T
         part = w.part_matrix(name)
@@ -157,16 +162,6 @@ class FixturePlant(ServoPlant):
             quat_from_matrix(plate[:3, :3] @ local),
         )
         log.info("sim.fixture_squared", part=name, tilt_deg=round(tilt, 2))
-
-    def _footprint_radius(self, kind: str) -> float | None:
-        dims = self._world.dims
-        if kind == "shaft":
-            return dims.shaft.base_diameter / 2
-        if kind == "small_gear":
-            return dims.small_gear.diameter / 2
-        if kind == "big_gear":
-            return dims.big_gear.diameter / 2
-        return None
 
     def _update_clamp(self, dt: float) -> None:
         s = self._settings

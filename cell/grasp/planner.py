@@ -214,6 +214,29 @@ def plan_candidates(
     return config, (*valid, *invalid)
 
 
+def executing(
+    part: str,
+    config: FingerConfig,
+    chosen: GraspCandidate,
+    candidates: tuple[GraspCandidate, ...],
+    s: GraspSettings,
+) -> GraspPlan:
+    """The plan that executes `chosen` (the candidates ranked as given)."""
+    return GraspPlan(
+        part=part,
+        config=config,
+        finger_rotation_deg=FINGER_ROTATION_DEG[int(config)],
+        fingers=chosen.fingers,
+        opening_mm=chosen.opening_mm,
+        finger_travel_mm=finger_travel_mm(chosen.opening_mm, s.gripper),
+        poses=chosen.poses,
+        quality=chosen.quality,
+        yaw_deg=chosen.yaw_deg,
+        centre_mm=chosen.centre_mm,
+        candidates=candidates,
+    )
+
+
 def plan_grasp(
     located: LocatedPart,
     part: Part,
@@ -245,20 +268,7 @@ def plan_grasp(
     if not candidates or candidates[0].status is not CandidateStatus.BEST:
         log.warning("grasp.no_valid_candidate", part=located.part, candidates=len(candidates))
         raise GraspPlanningError(located.part, candidates)
-    best = candidates[0]
-    plan = GraspPlan(
-        part=located.part,
-        config=config,
-        finger_rotation_deg=FINGER_ROTATION_DEG[int(config)],
-        fingers=best.fingers,
-        opening_mm=best.opening_mm,
-        finger_travel_mm=finger_travel_mm(best.opening_mm, s.gripper),
-        poses=best.poses,
-        quality=best.quality,
-        yaw_deg=best.yaw_deg,
-        centre_mm=best.centre_mm,
-        candidates=candidates,
-    )
+    plan = executing(located.part, config, candidates[0], candidates, s)
     log.info(
         "grasp.planned",
         part=located.part,

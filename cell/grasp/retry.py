@@ -15,7 +15,6 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-from cell.grasp.fingers import finger_travel_mm
 from cell.grasp.model import (
     CandidateStatus,
     GraspCandidate,
@@ -23,6 +22,7 @@ from cell.grasp.model import (
     LocatedPart,
     Orientation,
 )
+from cell.grasp.planner import executing
 from cell.grasp.poses import wrap_deg
 from cell.grasp.settings import GraspSettings
 from plans.model import Shape
@@ -78,17 +78,8 @@ def _plan_from(plan: GraspPlan, chosen: GraspCandidate, s: GraspSettings) -> Gra
         return CandidateStatus.VALID if c.valid else CandidateStatus.INVALID
 
     ranked = (chosen, *(c for c in plan.candidates if c is not chosen))
-    return replace(
-        plan,
-        fingers=chosen.fingers,
-        opening_mm=chosen.opening_mm,
-        finger_travel_mm=finger_travel_mm(chosen.opening_mm, s.gripper),
-        poses=chosen.poses,
-        quality=chosen.quality,
-        yaw_deg=chosen.yaw_deg,
-        centre_mm=chosen.centre_mm,
-        candidates=tuple(replace(c, status=status(c)) for c in ranked),
-    )
+    candidates = tuple(replace(c, status=status(c)) for c in ranked)
+    return executing(plan.part, plan.config, candidates[0], candidates, s)
 
 
 def untried_plan(

@@ -236,7 +236,7 @@ class OperationCycle:
             target = self.ctx.motions.at_least(pose, safe_z)
             await self.move_step("clear", target, op, True, safe, fallback_joint_move=True)
 
-    async def _rise_now(self) -> None:
+    async def rise_now(self) -> None:
         """`rise` inside another step's body."""
         pose = self.ctx.devices.arm_pose
         safe_z = self.ctx.layout.safe_height_mm
@@ -729,7 +729,7 @@ class OperationCycle:
         7 cos 30 = 6 mm each)."""
         offsets = (90.0, -90.0, 75.0, -75.0, 105.0, -105.0, 60.0, -60.0, 120.0, -120.0)
         flange, _ = self._side_view(self.ctx.progress.hole_axis_deg, offsets)
-        await self._rise_now()
+        await self.rise_now()
         await self._joints(self._ik(flange))
         return await self._grab()
 
@@ -738,7 +738,7 @@ class OperationCycle:
         motions = self.ctx.motions
         axis_xy = (float(motions.fixture_xy[0]), float(motions.fixture_xy[1]))
         flange, _ = self.inspection_flange()
-        await self._rise_now()
+        await self.rise_now()
         await self._joints(self._ik(flange))
         frame = await self._grab()
         # Kept with the job: what the hole angle was judged from, for the operator to check.

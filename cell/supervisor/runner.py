@@ -97,16 +97,12 @@ class JobRunner:
         the move the dead service sent ran to its end among the parts). Homing is a joint
         move that would sweep the fingers through whatever is beside them, and homing the
         fingers there could shove the part they surround."""
-        devices = self.ctx.devices
-        pose = await devices.refresh_arm()
+        pose = await self.ctx.devices.refresh_arm()
         safe_z = self.ctx.layout.safe_height_mm
         z = float(pose.position_mm[2])
         if z >= safe_z - 1e-3:
             return None
-        arm = devices.devices.arm
-        up = self.ctx.motions.at_least(pose, safe_z)
-        devices.arm_pose = await devices.call("arm", lambda: arm.move_linear(up))
-        devices.arm_joints = None
+        await self.cycle.rise_now()
         log.info("arm_retreated_up", from_z_mm=round(z, 1), to_z_mm=safe_z)
         return round(z, 1)
 
