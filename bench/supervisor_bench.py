@@ -58,7 +58,7 @@ from cell.serve import build_cell_service, build_devices, embedded_sim, serve_ht
 from cell.settings import ApiToken, fresh_token, load_settings
 from cell.store.bus import EventBus
 from cell.supervisor.devices import CellDevices
-from cell.supervisor.ports import Detection, PartFinder, PlacementCheck, View
+from cell.supervisor.ports import CrossHole, Detection, PartFinder, PlacementCheck, View
 from plans.model import Operation, Part
 
 TARGETS = {
@@ -126,11 +126,11 @@ class _TimedFinder:
         found: list[Detection] = await self._vision(self._inner.find(view, parts))
         return found
 
-    async def pin_hole_angle(
+    async def cross_hole(
         self, view: View, axis_xy: tuple[float, float], hole_z: float
-    ) -> float | None:
-        angle: float | None = await self._vision(self._inner.pin_hole_angle(view, axis_xy, hole_z))
-        return angle
+    ) -> CrossHole | None:
+        hole: CrossHole | None = await self._vision(self._inner.cross_hole(view, axis_xy, hole_z))
+        return hole
 
     async def check_placement(
         self, view: View, operation: Operation, expected_mm: tuple[float, float, float]

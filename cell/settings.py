@@ -154,6 +154,14 @@ class MotionSettings(_Section):
         ge=1,
         description="Fixture turns (each followed by a fresh look) to line the hole up.",
     )
+    pin_hole_max_z_offset_mm: float = Field(
+        default=2.0,
+        gt=0,
+        description="The cross-hole seen this far or less above or below where the plan puts "
+        "it is where the pin goes (the clamped shaft's height is known only to the clamp's "
+        "and the plate's accuracy, and the hole's 0.75 mm lead-in is less); farther, the "
+        "shaft is not down in the fixture and the job holds.",
+    )
     view_height_mm: float = Field(
         default=220.0, gt=0, description="Camera height above the fixture's top for checks."
     )

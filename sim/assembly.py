@@ -347,6 +347,12 @@ class AssemblyRules:
         max_tilt = math.degrees(math.atan2(2 * clearance, d.shaft.diameter))
         reach = d.pin.length / 2 + d.shaft.diameter / 2 + 1.0
         guide = ag.pin_guide_tolerance(d)
+        inside = off_axis <= d.shaft.cross_hole_diameter / 2
+        if not held and inside and along <= s.pin_centre_tolerance_mm:
+            # Let go with its middle inside the channel: the pin is through the hole, however
+            # it leans in the square channel's corners (which a round hole would not allow).
+            self._seat_pin(shaft, s_matrix, name, pin_matrix, off_axis)
+            return False
         if tilt > max_tilt + s.slack_deg or off_axis > guide:
             if held and along <= reach and off_axis < d.shaft.diameter:
                 if name not in self._missed:
@@ -362,19 +368,21 @@ class AssemblyRules:
             else:
                 self._missed.discard(name)
             return True
-        if held:
+        if held and off_axis > s.slack_mm and along <= reach:
             # Entering or in the hole: the hole's chamfer and walls guide the pin, which
             # shifts in the fingers onto the hole's axis.
-            if off_axis > s.slack_mm and along <= reach:
-                self._align_pin(s_matrix, name, pin_matrix)
-                return False
-            return True
-        if along <= s.pin_centre_tolerance_mm:
-            self._lay_in_hole(s_matrix, name, pin_matrix)
-            self._attachments.attach(shaft, name, w.parts[shaft].body, -1, 1e3)
-            log.info("sim.pin_seated", pin=name, shaft=shaft, off_axis_mm=round(off_axis, 3))
+            self._align_pin(s_matrix, name, pin_matrix)
             return False
         return True
+
+    def _seat_pin(
+        self, shaft: str, s_matrix: ag.Matrix, name: str, pin_matrix: ag.Matrix, off_axis: float
+    ) -> None:
+        w = self._world
+        self._lay_in_hole(s_matrix, name, pin_matrix)
+        self._attachments.attach(shaft, name, w.parts[shaft].body, -1, 1e3)
+        self._missed.discard(name)
+        log.info("sim.pin_seated", pin=name, shaft=shaft, off_axis_mm=round(off_axis, 3))
 
     def _lay_in_hole(self, s_matrix: ag.Matrix, name: str, pin_matrix: ag.Matrix) -> None:
         """A pin through the hole lies along it: the walls, 0.25 mm round it, leave it no

@@ -16,6 +16,7 @@ from cell.grasp.model import GraspPlan, Keepout, LocatedPart, Orientation
 from cell.grasp.planner import GraspPlanningError, plan_grasp
 from cell.grasp.settings import GraspSettings
 from cell.supervisor.ports import (
+    CrossHole,
     Detection,
     NoGrasp,
     PlacementCheck,
@@ -90,14 +91,15 @@ class VisionFinder:
         located = from_shaft(shaft, part.name, self.table_z)
         return Detection(located, shaft.confidence, view.pose_name, overlay)
 
-    async def pin_hole_angle(
+    async def cross_hole(
         self, view: View, axis_xy: tuple[float, float], hole_z: float
-    ) -> float | None:
+    ) -> CrossHole | None:
         camera = self.service.camera_pose(view.flange)
         report = await self.service.find_pin_hole(view.frame, camera, axis_xy, hole_z)
         if not report.items:
             return None
-        return max(report.items, key=lambda d: d.confidence).hole_axis_deg
+        best = max(report.items, key=lambda d: d.confidence)
+        return CrossHole(best.hole_axis_deg, best.hole_z_mm)
 
     async def check_placement(
         self, view: View, operation: Operation, expected_mm: tuple[float, float, float]

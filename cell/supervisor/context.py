@@ -32,6 +32,8 @@ class Progress:
     """What the fixture holds, bottom first: [part, orientation] pairs."""
     hole_axis_deg: float = 0.0
     """Yaw of the fixed shaft's cross-hole axis (base frame) as last measured."""
+    hole_z_mm: float | None = None
+    """Height of the cross-hole's axis as last measured (None: not yet seen)."""
     pin_side_deg: float = 0.0
     """Azimuth around the shaft (base frame) the pin goes in from."""
     cycle: int = 1

@@ -39,7 +39,7 @@ from cell.supervisor.motions import (
     side_rotation,
     tactile_centre,
 )
-from cell.supervisor.ports import Detection, NoGrasp, View
+from cell.supervisor.ports import CrossHole, Detection, NoGrasp, View
 from cell.vision.pinhole import inspection_pose
 from drivers.devices.interfaces import FingerConfig, Frame, GripperState, JointTarget, Pose
 from drivers.galil.io_map import FINGER_ROTATION_DEG
@@ -662,8 +662,14 @@ class OperationCycle:
         return self.ctx.motions.seat_z + part_height(shaft, "")
 
     def hole_z(self) -> float:
+        """Where the plan puts the cross-hole's axis."""
         shaft = self.ctx.plan.part("shaft")
         return self.shaft_top_z() - shaft.dimensions.get("cross_hole_from_top", 10.0)
+
+    def seen_hole_z(self) -> float:
+        """The cross-hole's axis as last measured, where the pin goes."""
+        seen = self.ctx.progress.hole_z_mm
+        return self.hole_z() if seen is None else seen
 
     def fixture_shaft_frame(self, upside_down: bool) -> Frame3:
         motions = self.ctx.motions
@@ -733,8 +739,8 @@ class OperationCycle:
         await self._joints(self._ik(flange))
         return await self._grab()
 
-    async def _inspect_hole(self, op: Operation) -> float | None:
-        """Look at the fixed shaft level with its cross-hole; the hole axis, if seen."""
+    async def _inspect_hole(self, op: Operation) -> CrossHole | None:
+        """Look at the fixed shaft level with its cross-hole; the hole, if seen."""
         motions = self.ctx.motions
         axis_xy = (float(motions.fixture_xy[0]), float(motions.fixture_xy[1]))
         flange, _ = self.inspection_flange()
@@ -744,7 +750,7 @@ class OperationCycle:
         # Kept with the job: what the hole angle was judged from, for the operator to check.
         save_png(self.ctx.job_dir / "cross_hole.png", frame)
         view = View("cross_hole", frame, flange)
-        return await self.ctx.finder.pin_hole_angle(view, axis_xy, self.hole_z())
+        return await self.ctx.finder.cross_hole(view, axis_xy, self.hole_z())
 
     async def _rotate_fixture(self, degrees: float) -> None:
         fixture = self.ctx.devices.devices.fixture
@@ -762,22 +768,22 @@ class OperationCycle:
         _, azimuth = self.inspection_flange()
 
         async def go() -> dict[str, Any]:
-            angle = await self._inspect_hole(op)
-            if angle is None:
+            hole = await self._inspect_hole(op)
+            if hole is None:
                 # Edge-on to the camera: a quarter turn shows the opening.
                 state = await self.ctx.devices.refresh_fixture()
                 quarter = state.rotation_deg + 90.0
                 quarter = quarter if quarter <= limit else state.rotation_deg - 90.0
                 await self.ctx.devices.call("fixture", lambda: fixture.rotate(quarter))
-                angle = await self._inspect_hole(op)
-            if angle is None:
+                hole = await self._inspect_hole(op)
+            if hole is None:
                 raise HoldRequired(
                     "pin_hole",
                     "pin cross-hole not found: turn the shaft so its hole faces the robot, "
                     "then resume",
                     ("retry",),
                 )
-            first = angle
+            first = angle = hole.axis_deg
             turned = 0.0
             tolerance = self.ctx.settings.supervisor.motion.pin_hole_tolerance_deg
             turns = self.ctx.settings.supervisor.motion.pin_hole_turns
@@ -803,23 +809,35 @@ class OperationCycle:
                     absolute -= 180.0
                 await self._rotate_fixture(absolute)
                 turned += turn
-                measured = await self._inspect_hole(op)
-                if measured is None:
+                seen = await self._inspect_hole(op)
+                if seen is None:
                     raise HoldRequired(
                         "pin_hole",
                         "pin cross-hole lost after turning the fixture: turn the shaft so its "
                         "hole faces the camera, then resume",
                         ("retry",),
                     )
-                angle = measured
+                hole = seen
+                angle = hole.axis_deg
+            # The last look is face-on: the opening's centre gives the hole's height too.
+            dz = hole.z_mm - self.hole_z()
+            if abs(dz) > self.ctx.settings.supervisor.motion.pin_hole_max_z_offset_mm:
+                raise HoldRequired(
+                    "pin_hole",
+                    f"the cross-hole is {dz:+.1f} mm from its planned height: check the shaft "
+                    "stands down on the fixture's plate, then resume",
+                    ("retry",),
+                )
             await self.ctx.devices.refresh_fixture()
             self.ctx.progress.hole_axis_deg = angle
+            self.ctx.progress.hole_z_mm = hole.z_mm
             self.ctx.progress.pin_side_deg = azimuth
             await self.ctx.save()
             return {
                 "hole_axis_deg": round(first, 2),
                 "turned_deg": round(turned, 2),
                 "hole_axis_after_deg": round(angle, 2),
+                "hole_z_offset_mm": round(dz, 2),
                 "pin_from_deg": round(azimuth, 2),
             }
 
@@ -897,7 +915,7 @@ class OperationCycle:
             if float(direction @ inward) < 0:
                 direction = -direction
             length = part.dimensions["length"]
-            centre = np.array([fx, fy, self.hole_z()])
+            centre = np.array([fx, fy, self.seen_hole_z()])
             origin = centre + direction * (length / 2 + s.pin_push_extra_mm)
             target = motions.upright(held, origin, -direction)
             run = length / 2 + shaft.dimensions["diameter"] / 2 + s.pin_standoff_mm
@@ -965,7 +983,7 @@ class OperationCycle:
             expected = (ox, oy, oz)
         elif part.shape is Shape.PIN:
             view_pose = None
-            expected = (fx, fy, self.hole_z())
+            expected = (fx, fy, self.seen_hole_z())
         else:
             view_pose = motions.view_fixture(self.shaft_top_z())
             lower = self.stack_top_z() - part_height(part, self._orientation(part))

@@ -59,15 +59,25 @@ class Solution:
     message: str = ""
 
 
+@dataclass(frozen=True)
+class CrossHole:
+    """The fixed shaft's cross-hole as seen from the side."""
+
+    axis_deg: float
+    """Yaw of the hole's axis (deg, base frame, modulo 180)."""
+    z_mm: float
+    """Height of the hole's axis (base frame)."""
+
+
 class PartFinder(Protocol):
     async def find(self, view: View, parts: Sequence[Part]) -> list[Detection]:
         """Every listed part visible in the view (at most one per part: the best one)."""
         ...
 
-    async def pin_hole_angle(
+    async def cross_hole(
         self, view: View, axis_xy: tuple[float, float], hole_z: float
-    ) -> float | None:
-        """Yaw (deg, base frame, modulo 180) of the fixed shaft's cross-hole axis, if seen."""
+    ) -> CrossHole | None:
+        """The fixed shaft's cross-hole, if seen, looked for around the height `hole_z`."""
         ...
 
     async def check_placement(

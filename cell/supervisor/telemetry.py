@@ -26,7 +26,7 @@ import structlog
 
 from cell.settings import TelemetrySettings
 from cell.supervisor.devices import DeviceManager
-from cell.supervisor.ports import Detection, PartFinder, PlacementCheck, View
+from cell.supervisor.ports import CrossHole, Detection, PartFinder, PlacementCheck, View
 from drivers.devices.interfaces import Frame
 from plans.model import Operation, Part
 
@@ -70,10 +70,10 @@ class _TimedFinder:
             self._clock.note(detection.overlay_png, view.frame.timestamp_s)
         return found
 
-    async def pin_hole_angle(
+    async def cross_hole(
         self, view: View, axis_xy: tuple[float, float], hole_z: float
-    ) -> float | None:
-        return await self._inner.pin_hole_angle(view, axis_xy, hole_z)
+    ) -> CrossHole | None:
+        return await self._inner.cross_hole(view, axis_xy, hole_z)
 
     async def check_placement(
         self, view: View, operation: Operation, expected_mm: tuple[float, float, float]

@@ -128,6 +128,7 @@ class PinHoleDetector:
         confidence = max(0.0, min(1.0, min(ratio, 1 / ratio) if ratio > 0 else 0.0))
         return PinHoleDetection(
             hole_axis_deg=math.degrees(bearing) % 180.0,
+            hole_z_mm=float(hit[2]),
             offset_from_axis_mm=lateral,
             image_centre_px=uv,
             confidence=round(confidence, 3),

@@ -58,6 +58,10 @@ class ShaftDetection:
 class PinHoleDetection:
     hole_axis_deg: float
     """Yaw of the cross-hole's axis in the base frame, in [0, 180)."""
+    hole_z_mm: float
+    """Height of the hole's axis in the base frame: where the ray through the opening's
+    centroid meets the shaft (the camera is level with the hole, so the opening shows
+    symmetric about the axis's height whatever its angle)."""
     offset_from_axis_mm: float
     image_centre_px: tuple[float, float]
     confidence: float

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from plans.layout import CellLayout, Rect
-from sim.models.urdf import Box, Joint, Link, Rgba, Robot
+from sim.models.urdf import Box, Joint, Link, Rgba, Robot, ring
 
 TABLE_RGBA: Rgba = (0.30, 0.36, 0.30, 1.0)
 MARK_RGBA: Rgba = (0.12, 0.12, 0.12, 1.0)
@@ -22,9 +22,14 @@ class TableGeometry:
     thickness: float = 20.0
     line_width: float = 3.0
     line_height: float = 0.3
-    pin_hole: float = 7.0
-    """Side of the pin holder's square hole (a 4.5 mm pin stands in it)."""
+    pin_bore: float = 4.8
+    """Diameter of the pin holder's drilled bore (a 4.5 mm pin stands in it). The pin is
+    picked by a taught motion, so the holder is what puts it where the fingers expect it:
+    0.3 mm of clearance over the bore's depth lets it lean at most ~1 deg, within the
+    cross-hole's 1.8 deg. A sloppy 7 mm square hole let the first pad to touch tip the pin
+    7.5 deg in the holder, and the fingers then carried it into the shaft that way."""
     pin_hole_depth: float = 20.0
+    pin_bore_segments: int = 16
 
 
 def _outline(rect: Rect, z: float, g: TableGeometry) -> list[Box]:
@@ -58,17 +63,10 @@ def build_table(layout: CellLayout, g: TableGeometry) -> Robot:
     side = max(holder.size_mm[0], holder.size_mm[1])
     height = htop - z
     floor = height - g.pin_hole_depth
-    wall = (side - g.pin_hole) / 2
     link = Link("pin_holder")
     link.solid(Box((side, side, floor), xyz_mm=(0, 0, floor / 2)), HOLDER_RGBA)
     wz = floor + g.pin_hole_depth / 2
-    off = g.pin_hole / 2 + wall / 2
-    for box in (
-        Box((side, wall, g.pin_hole_depth), xyz_mm=(0, off, wz)),
-        Box((side, wall, g.pin_hole_depth), xyz_mm=(0, -off, wz)),
-        Box((wall, g.pin_hole, g.pin_hole_depth), xyz_mm=(off, 0, wz)),
-        Box((wall, g.pin_hole, g.pin_hole_depth), xyz_mm=(-off, 0, wz)),
-    ):
+    for box in ring(g.pin_bore / 2, side / 2, g.pin_hole_depth, wz, g.pin_bore_segments):
         link.solid(box, HOLDER_RGBA)
     robot.add(link, Joint("top_pin_holder", "fixed", "top", "pin_holder", xyz_mm=(hx, hy, z)))
     return robot

@@ -16,7 +16,7 @@ import numpy as np
 
 from cell.grasp.model import LocatedPart, MeasuredSize, Orientation
 from cell.supervisor.devices import CellDevices
-from cell.supervisor.ports import Detection, PlacementCheck, View
+from cell.supervisor.ports import CrossHole, Detection, PlacementCheck, View
 from drivers.devices.galil_gripper import GraspFailed
 from drivers.devices.interfaces import (
     ContactReport,
@@ -57,6 +57,9 @@ class World:
     stops: list[str] = field(default_factory=list)
     fixture_rotation: float = 0.0
     hole_axis_at_zero: float = 10.0
+    hole_z_error_mm: float = 0.0
+    """How far the shaft's cross-hole sits above where the plan puts it (a shaft not down
+    on the plate)."""
     moves: int = 0
     trail: list[tuple[str, tuple[float, float, float]]] = field(default_factory=list)
     """Every arm motion: its kind ("joints" or "linear") and the flange position it reached."""
@@ -303,10 +306,11 @@ class FakeFinder:
             if region == view.pose_name and name in names
         ]
 
-    async def pin_hole_angle(
+    async def cross_hole(
         self, view: View, axis_xy: tuple[float, float], hole_z: float
-    ) -> float | None:
-        return (self.world.hole_axis_at_zero + self.world.fixture_rotation) % 180.0
+    ) -> CrossHole | None:
+        axis = (self.world.hole_axis_at_zero + self.world.fixture_rotation) % 180.0
+        return CrossHole(axis, hole_z + self.world.hole_z_error_mm)
 
     async def check_placement(
         self, view: View, operation: Operation, expected_mm: tuple[float, float, float]

@@ -294,3 +294,52 @@ async def test_a_restart_with_a_part_in_the_fingers_holds_before_anything_moves(
         assert world.output == ["assembly"]
     finally:
         await second.service.close()
+
+
+async def pin_place_z(tmp_path: Path, hole_z_error_mm: float) -> tuple[float, float]:
+    """Run a plain job with the cross-hole that far off its planned height: the pin_hole
+    step's measured offset and the height the pin was pushed in at."""
+    world = plain_world()
+    world.hole_z_error_mm = hole_z_error_mm
+    cell = await open_cell(tmp_path, world)
+    try:
+        with cell.bus.subscribe() as sub:
+            job_id = await start_job(cell)
+            await submit(cell, job_id, sub)
+            await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
+        steps = cell.service.services.store.repo.list_steps(job_id)
+        pin = [s for s in steps if s.operation == "insert_pin"]
+        (seen,) = [s.outputs for s in pin if s.name == "pin_hole"]
+        (place,) = [s.inputs for s in pin if s.name == "place"]
+        return float(seen["hole_z_offset_mm"]), float(place["target"]["position_mm"][2])
+    finally:
+        await cell.service.close()
+
+
+async def test_the_pin_goes_in_at_the_cross_hole_height_vision_measured(tmp_path: Path) -> None:
+    planned_offset, planned_z = await pin_place_z(tmp_path / "planned", 0.0)
+    high_offset, high_z = await pin_place_z(tmp_path / "high", 0.6)
+    assert planned_offset == 0.0 and high_offset == pytest.approx(0.6)
+    assert high_z - planned_z == pytest.approx(0.6, abs=1e-6)
+
+
+async def test_a_cross_hole_far_off_its_planned_height_holds_before_the_pin_moves(
+    tmp_path: Path,
+) -> None:
+    world = plain_world()
+    world.hole_z_error_mm = 3.0
+    cell = await open_cell(tmp_path, world)
+    try:
+        with cell.bus.subscribe() as sub:
+            job_id = await start_job(cell)
+            await submit(cell, job_id, sub)
+            prompt = await wait_event(sub, prompt_opened(job_id), within_s=60)
+            assert prompt.data["kind"] == "pin_hole"
+            assert "the cross-hole is +3.0 mm from its planned height" in prompt.data["text"]
+            await wait_event(sub, state_is(job_id, "Held"))
+        steps = cell.service.services.store.repo.list_steps(job_id)
+        pin = [s.name for s in steps if s.operation == "insert_pin"]
+        assert "grasp" not in pin and "place" not in pin
+        assert world.pin_in_holder
+    finally:
+        await cell.service.close()

@@ -85,6 +85,23 @@ def test_pin_hole_angle(
     assert abs(report.items[0].turn_to(hole_deg)) < 3.0
 
 
+@pytest.mark.parametrize(
+    ("hole_deg", "dz"), [(90.0, -0.6), (90.0, 0.8), (60.0, 0.5), (125.0, -1.5)]
+)
+def test_pin_hole_height_is_measured(
+    client: int, camera: SimCamera, models: PartModels, hole_deg: float, dz: float
+) -> None:
+    """A shaft standing `dz` off its planned height: the hole is found where it really is."""
+    add_shaft(client, *FIXTURE_XY, 0.0, standing=True, hole_axis_deg=hole_deg, z_mm=FIXTURE_Z + dz)
+    planned = FIXTURE_Z + models.shaft.length - models.shaft.cross_hole_from_top
+    view = inspection_pose(FIXTURE_XY, planned, azimuth_deg=-90.0)
+    report = PinHoleDetector(models, PinHoleSettings()).detect(
+        camera.render(view).bgr, camera.intrinsics, view, FIXTURE_XY, planned
+    )
+    assert len(report.items) == 1
+    assert report.items[0].hole_z_mm == pytest.approx(planned + dz, abs=0.15)
+
+
 def test_pin_hole_edge_on_is_not_guessed(
     client: int, camera: SimCamera, models: PartModels
 ) -> None:
