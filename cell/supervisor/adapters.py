@@ -116,6 +116,8 @@ class VisionFinder:
                 return PlacementCheck(ok, check.offset_mm, check.detail)
         elif operation.kind is OperationKind.INSERT and part.shape is Shape.PIN:
             check = await self.service.check_pin(view.frame, camera, axis_xy, expected_mm[2])
+        elif operation.kind is OperationKind.REMOVE:
+            check = await self.service.check_output(view.frame, camera, expected_mm)
         else:
             return PlacementCheck(True, 0.0, f"no vision check for a {operation.kind.value}")
         offset = check.offset_mm if math.isfinite(check.offset_mm) else math.inf

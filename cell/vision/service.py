@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import asyncio
 import functools
+import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from typing import TypeVar
@@ -21,7 +22,7 @@ from cell.vision.geometry import F64
 from cell.vision.handeye import camera_pose
 from cell.vision.parts import PartModels, load_part_models
 from cell.vision.pinhole import PinHoleDetector
-from cell.vision.placement import check_gear_on_shaft, check_pin
+from cell.vision.placement import check_gear_on_shaft, check_output, check_pin
 from cell.vision.results import (
     GearDetection,
     PinHoleDetection,
@@ -148,6 +149,30 @@ class VisionService:
             axis_xy,
             hole_z,
         )
+
+    async def check_output(
+        self, frame: Frame, camera: F64, output_xyz: tuple[float, float, float]
+    ) -> PlacementCheck:
+        """The finished assembly standing at the output place `output_xyz` (the place's
+        point on the surface it stands on), seen from above, with its pin across the top."""
+        t0 = time.perf_counter()
+        check = await self._run(
+            check_output,
+            frame.image,
+            frame.intrinsics,
+            camera,
+            self.models,
+            self.settings.gear,
+            self.settings.placement,
+            output_xyz,
+        )
+        log.info(
+            "vision.output_check",
+            ok=check.ok,
+            detail=check.detail,
+            ms=round((time.perf_counter() - t0) * 1000, 2),
+        )
+        return check
 
     async def close(self) -> None:
         await asyncio.to_thread(self._pool.shutdown, wait=True)

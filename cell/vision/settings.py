@@ -184,7 +184,55 @@ class PlacementSettings(_Strict):
         description="Grey change at the pin's row (vs. a row above it) that counts as pin.",
     )
     pin_min_protrusion_mm: float = Field(
-        default=4.0, gt=0, description="Pin must show this far beyond the shaft on both sides."
+        default=4.0,
+        gt=0,
+        description="Pin must show this far beyond the shaft on both sides (in the fixture, "
+        "seen across the pin, and at the output place, seen from above).",
+    )
+    output_position_tolerance_mm: float = Field(
+        default=5.0,
+        gt=0,
+        description="Output check: the shaft's top centre this close to the output place's "
+        "point still passes (the cell puts it there within ~1 mm; a slip on release or an "
+        "assembly knocked over is more).",
+    )
+    output_concentric_tolerance_mm: float = Field(
+        default=2.0,
+        gt=0,
+        description="Output check: the shaft's top circle and the big gear's rim this close "
+        "still pass (the rim seen from above, 75 mm below the top, is good to ~0.5 mm).",
+    )
+    output_top_radius_tolerance_mm: float = Field(
+        default=1.5,
+        gt=0,
+        description="Output check: the fitted shaft top circle's radius this close to the "
+        "model's (a lying shaft or a gear's bore instead shows another size).",
+    )
+    output_top_edge_grey: float = Field(
+        default=25.0,
+        gt=0,
+        description="Output check: grey-level drop from the shaft's lit top face to what "
+        "surrounds it (gear face or pin) that counts as the top's edge on a ray.",
+    )
+    output_top_min_coverage: float = Field(
+        default=0.6,
+        gt=0,
+        le=1,
+        description="Output check: fraction of the rays round the shaft's top that must "
+        "find its edge.",
+    )
+    output_pin_contrast: float = Field(
+        default=40.0,
+        gt=0,
+        description="Output check: colour distance (BGR, grey levels) from the gear face's "
+        "typical colour at the same radius that counts as pin: the orange pin on the grey "
+        "gear is ~90, a bare gear face's own shading under ~15.",
+    )
+    output_pin_gap_mm: float = Field(
+        default=1.0,
+        ge=0,
+        description="Output check: gaps in the pin along its line up to this long are "
+        "bridged (a highlight, the pin's shadowed edge).",
     )
 
 
