@@ -13,8 +13,15 @@ do that a 1/240 s rigid-body step cannot resolve on its own:
   further, and the contact solver would otherwise wedge it mid-way (a held one wedged at
   the arm's speed slips up in the fingers and is jammed by the palm);
 - seating: a gear at rest on its seat (the base, or a gear seated before it), coaxial within
-  the clearance, is fixed to the shaft, so the assembly moves as one when it is carried;
+  the clearance, is fixed to the shaft, so the assembly moves as one when it is carried
+  (and turned over, in the alternative sequence: the base resting on the step of a gear
+  clamped in the fixture seats it the same way);
 - pin: a free pin lying through the cross-hole (aligned, centred) is fixed to the shaft.
+
+Whichever of the two is free to move is the one put on the other's axis: the gear, unless
+it is clamped in the fixture (the alternative sequence inserts a held shaft, base up, into
+the clamped small gear); then the shaft, which shifts in the fingers or, let go, falls
+coaxially through the bore.
 
 Every constraint is made only when its geometric condition holds; tolerances derive from
 the part dimensions (sim.assembly_geometry).
@@ -118,6 +125,9 @@ class AssemblyRules:
     def _held(self, name: str) -> bool:
         return any(a.holder == "gripper" for a in self._attachments.of_part(name))
 
+    def _clamped(self, name: str) -> bool:
+        return self._attachments.find("fixture", name) is not None
+
     def seated_on(self, name: str) -> str | None:
         for a in self._attachments.of_part(name):
             if a.holder in self._world.parts:
@@ -199,7 +209,7 @@ class AssemblyRules:
         entry_lateral = _lateral_mm(s_matrix, g_matrix[:3, 3] + g_matrix[:3, 2] * entry)
         # The bore's leading edge is on the chamfers, or reaches them within this step (an
         # arm at 500 mm/s crosses the 1.5 mm lead-in in less than one step).
-        closing = max(0.0, -self._axial_speed_mm_s(w.parts[name].body, s_matrix)) * dt
+        closing = max(0.0, -self._axial_speed_mm_s(name, shaft, s_matrix)) * dt
         at_tip = tip - lead <= lower <= tip + closing + s.slack_mm
         if at_tip and entry_lateral <= guide:
             # The chamfers cam the bore onto the shaft (a held gear shifts in the fingers).
@@ -212,7 +222,7 @@ class AssemblyRules:
                     tilt_deg=round(rel.tilt_deg, 2),
                     held=held,
                 )
-                self._onto_axis(shaft, s_matrix, name, entry, held)
+                self._coaxial(shaft, s_matrix, name, entry, held)
             return False
         if rel.lateral_mm <= on_tol and lower < tip - lead:
             seats = self._seats(shaft, s_matrix, name)
@@ -232,13 +242,13 @@ class AssemblyRules:
             elif lower > max(seat[0] for seat in seats) + 2.0:
                 # Above its seat the bore guides it, held or free (a held gear slides in the
                 # fingers rather than wedge); near the seat the contacts take over.
-                self._onto_axis(shaft, s_matrix, name, 0.0, held)
+                self._coaxial(shaft, s_matrix, name, 0.0, held)
             elif not held and lower > level and at_rest and not self._resting_on(name, below):
                 # Come to rest just above its seat, coaxial, touching nothing below it: on
                 # stale points, not on anything.
                 _drop_stale_contacts(w.client, body, w.parts[shaft].body)
             return False
-        if held:
+        if held or (self._clamped(name) and self._held(shaft)):
             near_tip = tip - lead <= lower <= tip + 10.0
             if near_tip and guide < entry_lateral < g.diameter / 2 and name not in self._missed:
                 tip_point = s_matrix[:3, 3] + s_matrix[:3, 2] * tip
@@ -247,6 +257,7 @@ class AssemblyRules:
                 log.warning(
                     "sim.bore_misses_shaft",
                     gear=name,
+                    shaft=shaft,
                     lateral_mm=round(entry_lateral, 3),
                     guide_mm=round(guide, 3),
                     lower_face_mm=round(lower, 2),
@@ -260,7 +271,7 @@ class AssemblyRules:
         # have guided it.
         guided = on_tol < rel.lateral_mm <= guide
         if guided and tip - 2.0 * lead - 2.0 <= lower < tip - lead:
-            self._onto_axis(shaft, s_matrix, name, entry, held)
+            self._coaxial(shaft, s_matrix, name, entry, held)
             return False
         return True
 
@@ -282,20 +293,34 @@ class AssemblyRules:
         return seats
 
     def _resting_on(self, name: str, below: str) -> bool:
-        """At rest and bearing on the part below (a real contact, not hovering)."""
+        """At rest and bearing on the part below (a real contact, not hovering); the part
+        below at rest too (a shaft let go onto a clamped gear has stopped bouncing)."""
         w, s = self._world, self._settings
         body = w.parts[name].body
-        if self._speed_mm_s(body) > s.at_rest_mm_s:
+        if max(self._speed_mm_s(body), self._speed_mm_s(w.parts[below].body)) > s.at_rest_mm_s:
             return False
         contacts = p.getContactPoints(
             bodyA=body, bodyB=w.parts[below].body, physicsClientId=w.client
         )
         return sum(float(c[9]) for c in contacts) > 0.0
 
-    def _axial_speed_mm_s(self, body: int, s_matrix: ag.Matrix) -> float:
-        """Velocity along the shaft's axis (base to tip positive)."""
-        v, _ = p.getBaseVelocity(body, physicsClientId=self._world.client)
-        return float(np.asarray(v) @ s_matrix[:3, 2]) / MM
+    def _axial_speed_mm_s(self, name: str, shaft: str, s_matrix: ag.Matrix) -> float:
+        """A part's velocity relative to the shaft along its axis (base to tip positive):
+        a gear carried onto a fixed shaft, or a shaft carried into a clamped gear."""
+        c = self._world.client
+        v, _ = p.getBaseVelocity(self._world.parts[name].body, physicsClientId=c)
+        vs, _ = p.getBaseVelocity(self._world.parts[shaft].body, physicsClientId=c)
+        return float((np.asarray(v) - np.asarray(vs)) @ s_matrix[:3, 2]) / MM
+
+    def _coaxial(
+        self, shaft: str, s_matrix: ag.Matrix, name: str, pivot_mm: float, held: bool
+    ) -> None:
+        """Put the gear on the shaft's axis, or the shaft on a clamped gear's (a clamped
+        shaft and a clamped gear cannot both be in this state: nothing moves then)."""
+        if not self._clamped(name):
+            self._onto_axis(shaft, s_matrix, name, pivot_mm, held)
+        elif not self._clamped(shaft):
+            self._shaft_onto_bore(shaft, s_matrix, name, pivot_mm)
 
     def _onto_axis(
         self, shaft: str, s_matrix: ag.Matrix, name: str, pivot_mm: float, held: bool
@@ -331,6 +356,41 @@ class AssemblyRules:
         attachment = self._attachments.find("gripper", name)
         if attachment is not None:
             refix(w, attachment)
+
+    def _shaft_onto_bore(self, shaft: str, s_matrix: ag.Matrix, gear: str, pivot_mm: float) -> None:
+        """Put the shaft's axis on a clamped gear's: turned about, and shifted by, its axis
+        point level with the bore's point `pivot_mm` along the gear's axis (what the
+        chamfers and the bore do to a shaft that is free to move).
+
+        A held shaft keeps its motion with the hand and is gripped where it now is (it
+        shifted in the fingers); a free one keeps its speed along the axis and no other.
+        """
+        w = self._world
+        c = w.client
+        body = w.parts[shaft].body
+        g_matrix = w.part_matrix(gear)
+        a = s_matrix[:3, 2]
+        zg = g_matrix[:3, 2]
+        rotation = _rotation_onto(a, zg if float(zg @ a) > 0 else -zg) @ s_matrix[:3, :3]
+        pivot = g_matrix[:3, 3] + zg * pivot_mm
+        along = float((pivot - s_matrix[:3, 3]) @ a)
+        point = s_matrix[:3, 3] + a * along
+        on_axis = g_matrix[:3, 3] + zg * float((point - g_matrix[:3, 3]) @ zg)
+        origin = on_axis - rotation[:3, 2] * along
+        velocity, spin = p.getBaseVelocity(body, physicsClientId=c)
+        w.set_body_pose(
+            body, (float(origin[0]), float(origin[1]), float(origin[2])), quat_from_matrix(rotation)
+        )
+        _drop_stale_contacts(c, w.parts[gear].body, body)
+        attachment = self._attachments.find("gripper", shaft)
+        if attachment is None:
+            along_v = float(np.asarray(velocity) @ rotation[:3, 2])
+            p.resetBaseVelocity(
+                body, list(rotation[:3, 2] * along_v), [0.0, 0.0, 0.0], physicsClientId=c
+            )
+            return
+        p.resetBaseVelocity(body, velocity, spin, physicsClientId=c)
+        refix(w, attachment)
 
     def _pin(self, shaft: str, s_matrix: ag.Matrix, name: str) -> bool:
         """Apply the rules to one pin; True as `_gear`."""

@@ -30,6 +30,7 @@ from cell.supervisor.devices import NoContact
 from cell.supervisor.errors import HoldRequired
 from cell.supervisor.motions import (
     EZ,
+    F64,
     Frame3,
     Held,
     PlaceTargets,
@@ -862,19 +863,41 @@ class OperationCycle:
             await self.move_step("midpoint", targets.approach, op, linear=False, safe=False)
             await self.move_step("place", targets.place, op, safe=False)
             await self._release(op)
-            if op.kind in (OperationKind.FIX, OperationKind.REFIX):
+            fix = op.kind in (OperationKind.FIX, OperationKind.REFIX)
+            clear_first = fix and self._fingers_in_jaws(targets.place)
+            if clear_first:
+                # The fingers hold the part within the jaws' height (a gear, the shaft's
+                # base): closing on them the jaws would stop on the fingers, not the part.
+                await self.move_step("retract", self._way_out(targets.retract), op, safe=False)
+            if fix:
                 # Let go first: the part drops the last millimetres onto the fixture's plate,
                 # which makes the plate (not the in-hand estimate) the height reference for
-                # everything stacked on it; the open fingers still keep it upright.
+                # everything stacked on it; open fingers above the jaws still keep it upright.
                 await self.fixture_step("fixture_fix", op)
             self._update_stack(op, part)
             progress.placed = True
             await self.ctx.save()
-            await self.move_step("retract", self._way_out(targets.retract), op)
+            if not clear_first:
+                await self.move_step("retract", self._way_out(targets.retract), op)
             await self.rise(op)
         else:
             log.info("operation_resumed_after_place", operation=op.id)
         await self.verify(op)
+
+    def _fingers_in_jaws(self, place: Pose) -> bool:
+        """Whether the fingers, at the place pose, reach down into the jaws' height: their
+        lowest point (fingertip, or the finger's edge across it, whichever the tool's tilt
+        puts lower) below the fixture's top plus the grasp clearance."""
+        g = self.ctx.settings.grasp
+        hand = g.gripper
+        rotation = frame_of(place).rotation
+        tool_z = rotation[:, 2]
+        centre_z = place.position_mm[2] + float(tool_z[2]) * hand.centre_offset_mm
+        back = self.ctx.settings.supervisor.motion.palm_to_centre_mm
+        along = min(hand.fingertip_beyond_centre_mm * float(tool_z[2]), -back * float(tool_z[2]))
+        across = hand.finger_width_mm / 2 * math.sqrt(max(0.0, 1.0 - float(tool_z[2]) ** 2))
+        lowest = centre_z + along - across
+        return lowest < self.ctx.motions.fixture_top_z + g.clearance_mm
 
     def _way_out(self, preferred: Pose) -> Pose:
         """The first retract whose straight path is clear (back along the tool, else up)."""
@@ -922,13 +945,7 @@ class OperationCycle:
             run += s.pin_push_extra_mm
             return motions.place_along(held, target, direction, run)
         if op.kind is OperationKind.INSERT:
-            # The alternative sequence: the shaft goes in base above, through the gear's bore.
-            base = part.dimensions.get("base_height", 20.0)
-            origin = np.array([fx, fy, self.stack_top_z() + base])
-            target = motions.upright(held, origin, -EZ, outward)
-            return motions.place_from_above(
-                held, target, motions.fixture_top_z, s.place_clearance_mm
-            )
+            return self._insert_shaft_targets(held, outward)
         if op.kind is OperationKind.MOUNT:
             seat = self.stack_top_z()
             target = motions.upright(held, np.array([fx, fy, seat]), EZ)
@@ -939,6 +956,41 @@ class OperationCycle:
         # fix and refix: into the open jaws, axis up, the tool reaching away from the robot.
         target = motions.upright(held, np.array([fx, fy, motions.seat_z]), EZ, outward)
         return motions.place_from_above(held, target, motions.fixture_top_z, s.fix_drop_mm)
+
+    def _insert_shaft_targets(self, held: Held, outward: F64) -> PlaceTargets:
+        """The alternative sequence: the shaft goes in base above, tip first through the
+        clamped gear's bore and on down the hollow turntable's.
+
+        The fingers hold the body, which ends inside the gear and the turntable, so the hand
+        cannot follow it down to its seat. It lets go where the gripper centre is still
+        `transfer_clearance_mm` above the fixture's top (the fingers above the jaws, the
+        palm, hanging lower under the level tool, above the plate beyond them), with the tip
+        through the bore; the shaft slides the rest of the way down the bore onto the gear.
+        """
+        motions = self.ctx.motions
+        s = self.ctx.settings.supervisor.motion
+        shaft = held.part
+        fx, fy = (float(v) for v in motions.fixture_xy)
+        seat_top = self.stack_top_z()
+        base = shaft.dimensions.get("base_height", 20.0)
+        target = motions.upright(held, np.array([fx, fy, seat_top + base]), -EZ, outward)
+        offset = self.ctx.settings.grasp.gripper.centre_offset_mm
+        # The gripper centre in the part's frame (fixed while held), then at the target.
+        to_part = held.in_flange.inverse()
+        in_part = to_part.rotation @ np.array([0.0, 0.0, offset]) + to_part.origin
+        centre_z = float((target.rotation @ in_part + target.origin)[2])
+        stop = max(s.place_clearance_mm, motions.fixture_top_z + s.transfer_clearance_mm - centre_z)
+        tip_z = float(target.origin[2]) + stop - part_height(shaft, "")
+        gear = self.ctx.plan.part(self.ctx.progress.stack[0][0])
+        engaged = seat_top - tip_z
+        if engaged < gear.dimensions.get("thickness", 0.0):
+            raise HoldRequired(
+                "unreachable",
+                f"the shaft is held too far from its base to be let go in the {gear.name}'s "
+                f"bore (its tip would be {engaged:.0f} mm in): place it in by hand, then resume",
+                ("retry",),
+            )
+        return motions.place_from_above(held, target, motions.fixture_top_z, stop)
 
     def _grip_above_bottom(self, pick: Pick) -> float:
         """Gripper centre above the held part's lowest face, as grasped."""

@@ -7,6 +7,11 @@ the height of their top faces. The turntable turns about that frame's z axis and
 the jaws, so a clamped part turns with it. Jaw pair A closes along the turntable's x axis,
 pair C along its y axis; each jaw is its own prismatic joint, both of a pair driven by one
 axis (see sim/fixture_plant.py).
+
+The turntable is hollow, as rotary tables commonly are: a central bore runs through it and
+the housing, so a shaft can stand tip down through a gear fixed on the plate (the
+alternative sequence inserts the shaft base up into the clamped small gear; its body
+reaches 85 mm below the plate).
 """
 
 from __future__ import annotations
@@ -15,11 +20,14 @@ import math
 from dataclasses import dataclass
 
 from drivers.galil.io_map import FIXTURE
-from sim.models.urdf import Box, Cylinder, Joint, Link, Rgba, Robot
+from sim.models.urdf import Box, Cylinder, Joint, Link, Rgba, Robot, ring
 
 HOUSING_RGBA: Rgba = (0.2, 0.3, 0.45, 1.0)
 TURNTABLE_RGBA: Rgba = (0.5, 0.5, 0.52, 1.0)
 JAW_RGBA: Rgba = (0.15, 0.15, 0.15, 1.0)
+BORE_RGBA: Rgba = (0.06, 0.06, 0.06, 1.0)
+BORE_SEGMENTS = 12
+MARK_MM = 0.3
 
 
 @dataclass(frozen=True)
@@ -39,6 +47,10 @@ class FixtureGeometry:
     rotation_travel: float = FIXTURE.axis("D").travel
     rotation_overtravel: float = 1.0
     """The forward switch sits this far beyond 210 deg (so 210 deg is a working position)."""
+    bore_diameter: float = 30.0
+    """The hollow turntable's through-bore, down through the housing to the table: room
+    for the shaft's 16 mm body with 7 mm all round, and still under the base's 40 mm and
+    the gears' bores' support (a part fixed on the plate rests on the rim around it)."""
 
     @property
     def plate_top_z(self) -> float:
@@ -54,18 +66,38 @@ JAWS = (("A", "A_pos", 0.0), ("A", "A_neg", 180.0), ("C", "C_pos", 90.0), ("C", 
 """(axis, jaw name, direction of the jaw from the centre in deg about the turntable z)."""
 
 
+def bored_plate(size_x: float, size_y: float, height: float, z: float, bore: float) -> list[Box]:
+    """A rectangular block (centred on x = y = 0 at height `z`) with a round through-bore:
+    a ring of boxes around the bore (flats at its radius), inside a frame of four boxes
+    whose square opening the ring covers."""
+    r = bore / 2
+    half = r + 5.0
+    if not (half < size_x / 2 and half < size_y / 2):
+        raise ValueError(f"a {bore} mm bore does not fit in a {size_x} x {size_y} mm plate")
+    boxes = ring(r, half * math.sqrt(2.0) + 1.0, height, z, BORE_SEGMENTS)
+    side_y = (size_y / 2 - half) / 2 + half
+    side_x = (size_x / 2 - half) / 2 + half
+    for sign in (1.0, -1.0):
+        boxes.append(Box((size_x, size_y / 2 - half, height), xyz_mm=(0, sign * side_y, z)))
+        boxes.append(Box((size_x / 2 - half, 2 * half, height), xyz_mm=(sign * side_x, 0, z)))
+    return boxes
+
+
 def _turntable(g: FixtureGeometry) -> Link:
-    """Seen as a disc; collides as the square plate inscribed in it. A part resting on a
-    cylinder primitive floats about 1 mm above it (the contact margin of PyBullet's convex
-    cylinder), which put the clamped shaft's cross-hole that far above where the cell
-    aims the pin; a box's contact face is exact."""
+    """Seen as a disc with its bore; collides as the square plate inscribed in it, made of
+    boxes. A part resting on a cylinder primitive floats about 1 mm above it (the contact
+    margin of PyBullet's convex cylinder), which put the clamped shaft's cross-hole that far
+    above where the cell aims the pin; a box's contact face is exact."""
     link = Link("turntable", mass_kg=1.0)
     side = g.turntable_radius * math.sqrt(2.0)
     thickness = g.turntable_thickness
-    link.collision.append(Box((side, side, thickness), xyz_mm=(0, 0, thickness / 2)))
+    link.collision += bored_plate(side, side, thickness, thickness / 2, g.bore_diameter)
     link.visual.append(
         (Cylinder(g.turntable_radius, thickness, xyz_mm=(0, 0, thickness / 2)), TURNTABLE_RGBA)
     )
+    # No light gets into the bore: a dark disc on the plate, as on the gears' bores.
+    mark = Cylinder(g.bore_diameter / 2, MARK_MM, xyz_mm=(0, 0, thickness + MARK_MM / 2))
+    link.visual.append((mark, BORE_RGBA))
     return link
 
 
@@ -74,11 +106,11 @@ def build_fixture(g: FixtureGeometry, jaw_force_n: float) -> Robot:
     sx, sy, sz = g.housing_size
     housing_top = g.plate_top_z - g.turntable_thickness
     housing_h = sz - g.jaw_height - g.turntable_thickness
-    robot.add(
-        Link("housing").solid(
-            Box((sx, sy, housing_h), xyz_mm=(0, 0, housing_top - housing_h / 2)), HOUSING_RGBA
-        )
-    )
+    housing = Link("housing")
+    z = housing_top - housing_h / 2
+    housing.collision += bored_plate(sx, sy, housing_h, z, g.bore_diameter)
+    housing.visual.append((Box((sx, sy, housing_h), xyz_mm=(0, 0, z)), HOUSING_RGBA))
+    robot.add(housing)
     rot = FIXTURE.axis("D")
     robot.add(
         _turntable(g),

@@ -67,10 +67,12 @@ async def test_step_up_gear_takes_the_alternative_without_a_prompt(tmp_path: Pat
     assert result.prompts[0] == "submit the workpieces"
     assert "turn the gear upside down and place it again" not in result.prompts
     assert {"grasp", "fixture_fix", "verify"} <= steps_done(result, "fix_small_gear")
+    # The shaft goes in base up through the clamped gear and the hollow turntable.
+    assert {"grasp", "place", "release", "verify"} <= steps_done(result, "insert_shaft")
     if result.state != "Complete":
-        # Not physically possible in the emulated fixture as modelled: the shaft's body
-        # cannot pass the solid turntable below the fixed gear, and a clearance fit does not
-        # carry the gear through the turn-over (README, "Status against the emulated cell").
+        # The re-fix cannot be done with one grasp in the emulated cell: the side grasp at
+        # the base, low over the fixture, puts the palm and the wrist into the fixture's
+        # housing, and more so once turned over (README, "Status against the emulated cell").
         pytest.xfail(f"step-up route ended {result.state}: {result.prompts[-1]}")
     completed(result)
     assert result.prompts == ["submit the workpieces"]
