@@ -91,6 +91,10 @@ class ScriptedOperator:
         if kind == "turn_over" and part:
             await self.sim.operate("turn_over", part)
             return "done"
+        if kind == "placement" and part == "pin":
+            # "correct the part by hand": a pin that missed is pushed through the hole.
+            await self.sim.operate("insert_pin", part)
+            return "done"
         return None
 
 

@@ -43,7 +43,7 @@ from sim.truth import AssemblyReport
 
 log = structlog.get_logger(__name__)
 
-OPERATOR_ACTIONS = frozenset({"place", "turn_over", "move", "remove"})
+OPERATOR_ACTIONS = frozenset({"place", "turn_over", "move", "remove", "insert_pin"})
 """What the parent may ask of `sim.operator.Operator` (the hands of the scenario's operator)."""
 
 _START_TIMEOUT_S = 120.0
@@ -206,6 +206,9 @@ class BlockingOperator:
 
     def remove(self, name: str) -> None:
         self._sim.request("remove", name)
+
+    def insert_pin(self, name: str) -> None:
+        self._sim.request("insert_pin", name)
 
 
 # --- the child ------------------------------------------------------------------------------

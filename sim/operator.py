@@ -1,8 +1,9 @@
 """The scripted operator: what a person at the cell does to the parts, for tests and demos.
 
-Turning a gear over, putting a missing part on the table, moving a part between searches:
-each acts on the sim at once (the part is put down at rest and settles under gravity) and
-refuses what a person could not do (touching a part the gripper or fixture holds).
+Turning a gear over, putting a missing part on the table, moving a part between searches,
+pushing a pin that missed through the fixed shaft's cross-hole: each acts on the sim at once
+(the part is put down at rest and settles under gravity) and refuses what a person could
+not do (touching a part the gripper or fixture holds).
 """
 
 from __future__ import annotations
@@ -90,6 +91,31 @@ class Operator:
         pos, quat = placer.put(name, kind, lies, None, (x, y), None)
         w.set_body_pose(w.parts[name].body, pos, quat)
         log.info("sim.operator_moved", part=name, region=region)
+
+    def insert_pin(self, name: str) -> None:
+        """Push a pin (lying where it fell, or across the hole) through the cross-hole of the
+        shaft the fixture holds, centred, and let go of it there."""
+        self._free(name)
+        w = self._engine.world
+        if w.parts[name].kind != "pin":
+            raise OperatorError(f"{name} is a {w.parts[name].kind}, not a pin")
+        shafts = [
+            n for n in self._engine.attachments.held_by("fixture") if w.parts[n].kind == "shaft"
+        ]
+        if not shafts:
+            raise OperatorError("no shaft in the fixture to push the pin into")
+        shaft = w.part_matrix(shafts[0])
+        hole = shaft[:3, 3] + shaft[:3, 2] * w.dims.shaft.cross_hole_z
+        axis = shaft[:3, 0]
+        z = axis / float(np.linalg.norm(axis))
+        x = np.cross(shaft[:3, 2], z)
+        rotation = np.column_stack([x, np.cross(z, x), z])
+        w.set_body_pose(
+            w.parts[name].body,
+            (float(hole[0]), float(hole[1]), float(hole[2])),
+            quat_from_matrix(rotation),
+        )
+        log.info("sim.operator_inserted_pin", pin=name, shaft=shafts[0])
 
     def remove(self, name: str) -> None:
         """Take a part out of the cell."""

@@ -736,8 +736,16 @@ class OperationCycle:
         7 cos 30 = 6 mm each)."""
         offsets = (90.0, -90.0, 75.0, -75.0, 105.0, -105.0, 60.0, -60.0, 120.0, -120.0)
         flange, _ = self._side_view(self.ctx.progress.hole_axis_deg, offsets)
-        await self.rise_now()
-        await self._joints(self._ik(flange))
+        # Already there (a second look after the operator's correction): no move, since
+        # rising level from a pose this low and close can leave the arm's reach.
+        now = self.ctx.devices.arm_pose
+        there = now is not None and (
+            math.dist(now.position_mm, flange.position_mm) < 0.5
+            and irb140.quat_angle_deg(now.quaternion, flange.quaternion) < 0.5
+        )
+        if not there:
+            await self.rise_now()
+            await self._joints(self._ik(flange))
         return await self._grab()
 
     async def _inspect_hole(self, op: Operation) -> CrossHole | None:
@@ -1059,13 +1067,18 @@ class OperationCycle:
             return {"ok": check.ok, "offset_mm": round(offset, 2), "detail": check.detail}
 
         await self.rise(op)
-        out = await self._step("verify", go, op, {"expected_mm": list(expected)})
-        if not out["ok"]:
+        while True:
+            out = await self._step("verify", go, op, {"expected_mm": list(expected)})
+            if out["ok"]:
+                return
+            # Looked at again once the operator has corrected it: the job goes on only with
+            # the part seen where it belongs.
             await self.ctx.steps.hold(
                 HoldRequired(
                     "placement",
                     f"{op.id}: placement check failed ({out['detail']}): correct the part "
                     "by hand, then resume",
+                    part=op.part,
                 )
             )
 

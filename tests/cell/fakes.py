@@ -57,6 +57,8 @@ class World:
     stops: list[str] = field(default_factory=list)
     fixture_rotation: float = 0.0
     hole_axis_at_zero: float = 10.0
+    misplaced: set[str] = field(default_factory=set)
+    """Operations whose placement check fails until the test (the operator) corrects them."""
     hole_z_error_mm: float = 0.0
     """How far the shaft's cross-hole sits above where the plan puts it (a shaft not down
     on the plate)."""
@@ -315,4 +317,6 @@ class FakeFinder:
     async def check_placement(
         self, view: View, operation: Operation, expected_mm: tuple[float, float, float]
     ) -> PlacementCheck:
+        if operation.id in self.world.misplaced:
+            return PlacementCheck(False, 5.0, "fake check: not where it belongs")
         return PlacementCheck(True, 0.1, "fake check")

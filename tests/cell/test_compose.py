@@ -23,16 +23,7 @@ import pytest
 import websockets
 import yaml
 
-# The services start and run the job (processes, environment, ports, API all work); the
-# job itself needs the whole assembly to succeed in the emulator, which the pin does not on
-# every run yet; kept running so a pass shows as XPASS.
-pytestmark = [
-    pytest.mark.slow,
-    pytest.mark.xfail(
-        reason="the emulated pin misses the cross-hole in about one run in eight (README)",
-        strict=False,
-    ),
-]
+pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parents[2]
 FLEXCELL = Path(sys.executable).with_name("flexcell")

@@ -25,24 +25,9 @@ async def demo(tmp_path: Path, scenario: str, seed: int) -> DemoResult:
     return await run_demo(settings, Console(quiet=True))
 
 
-PIN_ENDS = ("insert_pin: placement check failed", "the cross-hole does not line up")
-"""What stops a run at the emulated pin (README, "Status against the emulated cell": about
-one run in eight): the pin missed the cross-hole, or the fixture's turns did not line the
-hole up with the pin's way in."""
-
-
 def completed(result: DemoResult) -> None:
-    """Complete, and the sim's ground truth confirms the assembly. The one end still
-    reported as an expected failure is the known pin miss, named as such: held at the pin's
-    placement check or at the hole's alignment, or (its check fooled by a pin lying across
-    the hole) the pin alone missing from the finished assembly. Any other end fails the
-    test."""
-    failed = [line for line in result.truth.splitlines() if line.startswith("[FAIL]")]
-    if result.state != "Complete" and result.prompts[-1].startswith(PIN_ENDS):
-        pytest.xfail(f"the emulated pin's insertion: {result.prompts[-1]}")
+    """Complete, and the sim's ground truth confirms the assembly."""
     assert result.state == "Complete", (result.state, result.reason, result.prompts)
-    if failed and all("pin through the cross-hole" in line for line in failed):
-        pytest.xfail(f"the pin's check passed a pin that missed the hole: {failed}")
     assert result.assembly_ok, result.truth
 
 

@@ -343,3 +343,31 @@ async def test_a_cross_hole_far_off_its_planned_height_holds_before_the_pin_move
         assert world.pin_in_holder
     finally:
         await cell.service.close()
+
+
+async def test_a_failed_placement_check_holds_and_is_checked_again_after_the_correction(
+    tmp_path: Path,
+) -> None:
+    world = plain_world()
+    world.misplaced.add("insert_pin")
+    cell = await open_cell(tmp_path, world)
+    try:
+        with cell.bus.subscribe() as sub:
+            job_id = await start_job(cell)
+            await submit(cell, job_id, sub)
+            for corrected in (False, True):
+                prompt = await wait_event(sub, prompt_opened(job_id), within_s=60)
+                assert (prompt.data["kind"], prompt.data["part"]) == ("placement", "pin")
+                assert prompt.data["text"].startswith("insert_pin: placement check failed")
+                await wait_event(sub, state_is(job_id, "Held"))
+                if corrected:
+                    world.misplaced.clear()
+                await cell.supervisor.answer_prompt(job_id, prompt.data["prompt_id"], "done", *OP)
+            await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
+        steps = cell.service.services.store.repo.list_steps(job_id)
+        checks = [
+            s.outputs["ok"] for s in steps if s.operation == "insert_pin" and s.name == "verify"
+        ]
+        assert checks == [False, False, True]
+    finally:
+        await cell.service.close()

@@ -132,12 +132,6 @@ async def first_visit_bytes(browser: Any, url: str) -> int:
 
 
 @pytest.mark.slow
-# The whole emulated assembly must complete for this run, which it does not yet on every
-# run (the pin); kept running so a pass shows as XPASS.
-@pytest.mark.xfail(
-    reason="the emulated pin misses the cross-hole in about one run in eight (README)",
-    strict=False,
-)
 async def test_operator_assembles_shaft_gear_pin_from_the_console(
     tmp_path: Path, browser: Any, artifacts: Path
 ) -> None:
@@ -187,6 +181,14 @@ async def test_operator_assembles_shaft_gear_pin_from_the_console(
         await cell.call(cell.sim.operator.place, "big_gear", "POS3")
         await prompt.get_by_role("button", name="retry").click()
 
+        # A pin that missed the hole is corrected by hand, as its prompt asks, and answered
+        # from the console (README: how often the emulated pin needs it).
+        pin_missed = prompt.locator(".instruction", has_text="insert_pin: placement check failed")
+        complete = page.get_by_test_id("job-state").filter(has_text="Complete")
+        await expect(complete.or_(pin_missed)).to_be_visible(**wait)
+        if await pin_missed.count():
+            await cell.call(cell.sim.operator.insert_pin, "pin")
+            await prompt.get_by_role("button", name="done").click()
         await expect(state).to_have_text("Complete", **wait)
         await expect(page.locator("#job-sequence li[data-status=done]")).to_have_count(5, **wait)
         retry = f"retry by {NAMES['operator']}"

@@ -212,11 +212,13 @@ async def kill_and_restart(cell: Cell, job_id: str, seen: Follower) -> Restarted
 @dataclass
 class Operator:
     """Follows the job forward from a point; a grasp the emulated cell fumbles (it does now
-    and then, restart or not) gets the answer the prompt offers, "retry", a few times."""
+    and then, restart or not) gets the answer the prompt offers, "retry", a few times, and a
+    pin that missed the hole is pushed through by hand, as its prompt asks."""
 
     follow: Follower
     client: httpx.AsyncClient
     job_id: str
+    sim: SimCellProcess
     cursor: int = 0
     retries: int = OPERATOR_RETRIES
 
@@ -233,12 +235,16 @@ class Operator:
                 return message
             prompts = [m for m in self.follow.messages[: self.cursor] if m["type"] == "prompt"]
             prompt = prompts[-1]["data"] if prompts else {}
-            if prompt.get("kind") not in RETRYABLE or not prompt.get("open") or not self.retries:
+            pin_missed = prompt.get("kind") == "placement" and prompt.get("part") == "pin"
+            retryable = prompt.get("kind") in RETRYABLE or pin_missed
+            if not retryable or not prompt.get("open") or not self.retries:
                 raise AssertionError(f"held before {what}: {message['data']['reason']}")
             self.retries -= 1
+            if pin_missed:
+                await self.sim.operate("insert_pin", "pin")
             response = await self.client.post(
                 f"/api/v1/jobs/{self.job_id}/prompts/{prompt['prompt_id']}/answer",
-                json={"answer": "retry"},
+                json={"answer": "done" if pin_missed else "retry"},
             )
             response.raise_for_status()
 
@@ -247,7 +253,7 @@ async def resume_into_next_operation(
     cell: Cell, client: httpx.AsyncClient, job_id: str, interrupted: str
 ) -> Operator:
     last = (await job_events(client, job_id))[-1]["seq"]
-    operator = Operator(cell.follower(after_seq=last), client, job_id)
+    operator = Operator(cell.follower(after_seq=last), client, job_id, cell.sim)
     response = await client.post(f"/api/v1/jobs/{job_id}/commands", json={"command": "resume"})
     response.raise_for_status()
     await operator.until(step_event("initialise", status="done"), "re-initialise done")
@@ -280,10 +286,6 @@ async def test_sigkill_mid_motion_comes_back_held_and_resumes(cell: Cell) -> Non
         await resume_into_next_operation(cell, client, job_id, restarted.interrupted)
 
 
-@pytest.mark.xfail(
-    reason="the emulated pin misses the cross-hole in about one run in eight (README)",
-    strict=False,
-)
 async def test_sigkill_mid_motion_then_the_assembly_completes(cell: Cell) -> None:
     job_id, seen = await run_to_kill_point(cell)
     restarted = await kill_and_restart(cell, job_id, seen)

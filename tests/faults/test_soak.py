@@ -3,10 +3,10 @@
 bench/soak.py is the full soak (20 assemblies, figures in the README). Here: RUNS runs,
 each with a fresh emulated cell and seed, each job aborted once its first operation is done
 (fixing the shaft: search, locate, grasp, transfer, clamp, verify - every device, vision,
-the planner and the store at work, without waiting for the whole assembly, which is not
-reliable in the emulated cell yet). Strict on leaks: asyncio tasks, sockets and file
+the planner and the store at work). Strict on leaks: asyncio tasks, sockets and file
 descriptors after every run no more than after the first, threads only inside the pools'
-sizes, RSS bounded. The assembly to the end is the separate test marked xfail.
+sizes, RSS bounded. Whole assemblies in a row, each to Complete with the ground truth
+confirming it, are the separate test.
 """
 
 from __future__ import annotations
@@ -42,10 +42,6 @@ async def test_jobs_in_a_row_leak_nothing(tmp_path: Path) -> None:
     assert verdict.rest_requests > 0
 
 
-@pytest.mark.xfail(
-    reason="the emulated pin misses the cross-hole in about one run in eight (README)",
-    strict=False,
-)
 async def test_assemblies_in_a_row_complete(tmp_path: Path) -> None:
     settings = SoakSettings(runs=2, first_seed=FIRST_SEED, clients=CLIENTS, run_timeout_s=900.0)
     results, verdict = await soak_service(settings, tmp_path, Console(quiet=True))

@@ -7,9 +7,13 @@ import math
 
 import numpy as np
 import pybullet as p
+import pytest
 from simcell_helpers import make_engine
+from test_fixture_squares import clamp_leaning_shaft
 
 from drivers.rapid.irb140 import quat_from_matrix
+from sim import assembly_geometry as ag
+from sim.operator import Operator, OperatorError
 from sim.scenario import builtin_scenario
 
 HOLDER_LEAN_DEG = 1.3
@@ -70,5 +74,26 @@ async def test_a_pin_let_go_in_the_cross_hole_leaning_in_its_corners_is_seated()
         pin = w.part_matrix("pin")
         assert _tilt_deg(pin) > 85.0  # lying along the hole, not standing
         assert abs(float(pin[:3, 2] @ shaft[:3, 0])) > math.cos(math.radians(0.01))
+    finally:
+        engine.close()
+
+
+async def test_the_operator_pushes_a_pin_that_missed_through_the_clamped_shafts_hole() -> None:
+    engine = make_engine(None)
+    try:
+        w = engine.world
+        w.add_part("pin", "pin", (300.0, -250.0, w.layout.table_z_mm + 3.0), (1.0, 0.0, 0.0, 0.0))
+        operator = Operator(engine)
+        with pytest.raises(OperatorError, match="no shaft in the fixture"):
+            operator.insert_pin("pin")
+        shaft = await clamp_leaning_shaft(engine, 0.5)
+        operator.insert_pin("pin")
+        await engine.run_for(0.2)
+        assert engine.attachments.find("shaft", "pin") is not None
+        off_axis, tilt, along = ag.pin_relation(
+            w.part_matrix("shaft"), w.part_matrix("pin"), w.dims.shaft.cross_hole_z
+        )
+        assert off_axis < 0.1 and tilt < 0.1 and along < 0.1
+        assert float(np.linalg.norm(w.part_matrix("shaft")[:3, 3] - shaft[:3, 3])) < 0.1
     finally:
         engine.close()
