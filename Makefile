@@ -37,8 +37,10 @@ browser:
 	  fi; \
 	fi
 
+# Two workers, one test file each at a time: the emulated-cell runs are CPU-bound (physics,
+# rendering, vision) and a file's tests share its fixtures; the slowest show at the end.
 unit: $(STAMP) browser
-	$(BIN)/pytest
+	$(BIN)/pytest -n 2 --dist loadfile --durations=25
 
 test: lint typecheck unit
 
