@@ -7,6 +7,8 @@
 Anything else: 404 (unknown path) or 405 (not GET). One request per connection. Rendering
 happens where the PyBullet client lives: the server only awaits the `render` coroutine the
 sim cell provides (it hops to the sim loop's thread) and encodes the PNG in a worker thread.
+Faults armed in `faults` (sim.faults.FrameFaults) make the next grabs a black frame, or a
+503 with no frame (the acquisition timed out).
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import numpy.typing as npt
 import structlog
 
 from drivers.devices.interfaces import Frame, Intrinsics
+from sim.faults import MISSING_FRAME_TEXT, FrameFaults
 
 log = structlog.get_logger(__name__)
 
@@ -33,6 +36,7 @@ _REASONS = {
     404: "Not Found",
     405: "Method Not Allowed",
     500: "Internal Server Error",
+    503: "Service Unavailable",
 }
 
 
@@ -70,6 +74,7 @@ class CameraServer:
         self._host = host
         self._port = port
         self._server: asyncio.Server | None = None
+        self.faults = FrameFaults()
 
     @property
     def port(self) -> int:
@@ -127,6 +132,10 @@ class CameraServer:
             return 405, "text/plain", b"only GET", {}
         if target == "/intrinsics":
             return 200, "application/json", intrinsics_json(self._intrinsics()), {}
+        fault = self.faults.next_grab()
+        if fault == "missing":
+            return 503, "text/plain", MISSING_FRAME_TEXT.encode(), {}
         frame = await self._render()
-        png = await asyncio.to_thread(encode_png, frame.image)
+        image = np.zeros_like(frame.image) if fault == "black" else frame.image
+        png = await asyncio.to_thread(encode_png, image)
         return 200, "image/png", png, {"X-Sim-Time": f"{frame.timestamp_s:.6f}"}

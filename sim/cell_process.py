@@ -6,6 +6,10 @@
         await sim.assembly_report()                # ground truth, computed in the child
         await sim.arm_started()                    # ground truth: the next arm motion began
         await sim.operate("place", "big_gear", "POS3")   # the operator's hands
+        await sim.refuse_galil("gripper", "XQ #PREGRSP", 10)  # device faults (sim.faults)
+        await sim.bad_frames("black", 3)
+        await sim.tactile_off(grasps=1)
+        await sim.slip_in_transport(within_s=60)   # the held part drops as the arm moves
 
 The physics loop steps as fast as the host allows; in the service's process it would hold
 the interpreter (and its one lock) for most of the time, and every HTTP request and
@@ -27,6 +31,7 @@ import multiprocessing.connection
 import signal
 import sys
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
@@ -39,12 +44,13 @@ from sim.cell import SimCell
 from sim.part_dims import DEFAULT_PLAN
 from sim.scenario import Scenario
 from sim.settings import SimSettings
-from sim.truth import AssemblyReport
+from sim.truth import AssemblyReport, BodyTruth
 
 log = structlog.get_logger(__name__)
 
 OPERATOR_ACTIONS = frozenset({"place", "turn_over", "move", "remove", "insert_pin"})
 """What the parent may ask of `sim.operator.Operator` (the hands of the scenario's operator)."""
+GALIL_CONTROLLERS = ("gripper", "fixture")
 
 _START_TIMEOUT_S = 120.0
 """Building the world and binding the servers; generous for a loaded CI machine."""
@@ -100,11 +106,46 @@ class SimCellProcess:
         report: AssemblyReport = await self._ask("assembly_report")
         return report
 
+    async def part(self, name: str) -> BodyTruth:
+        """Ground truth of one part: where it lies and what holds it."""
+        truth: BodyTruth = await self._ask("part", name)
+        return truth
+
     async def arm_started(self) -> float:
         """Sim seconds at the first physics step with the arm on a trajectory (now, if it
         is moving already): a test can act while a motion is provably in flight."""
         at: float = await self._ask("arm_started")
         return at
+
+    async def refuse_galil(self, controller: str, prefix: str, code: int, count: int = 1) -> None:
+        """The next `count` host commands to `controller` starting with `prefix` are answered
+        `?`, and TC1 reports `code` (`sim.faults.CommandFaults`)."""
+        if controller not in GALIL_CONTROLLERS:
+            raise ValueError(f"no Galil controller {controller!r}: one of {GALIL_CONTROLLERS}")
+        await self._ask("refuse_galil", controller, prefix, code, count)
+
+    async def bad_frames(self, kind: str, count: int = 1) -> None:
+        """The camera's next `count` grabs are `kind`: "black" or "missing" (a 503)."""
+        await self._ask("bad_frames", kind, count)
+
+    async def tactile_off(self, grasps: int = 1) -> None:
+        """The gripper's pads read no contact through the next `grasps` grasps."""
+        await self._ask("tactile_off", grasps)
+
+    async def slip_in_transport(self, within_s: float) -> tuple[str, float]:
+        """At the first physics step with the arm moving and the gripper holding a part
+        (now, if it is), the part slips out of the fingers; returns it and the sim time.
+        TimeoutError when the arm has carried nothing for `within_s` sim seconds (the pipe
+        is busy until then)."""
+        if not within_s > 0:
+            raise ValueError(f"slip_in_transport needs within_s > 0, got {within_s!r}")
+        slipped: tuple[str, float] = await self._ask("slip_in_transport", within_s)
+        return slipped
+
+    async def faults_fired(self) -> dict[str, list[str]]:
+        """The injected device faults that have fired, per device, oldest first."""
+        fired: dict[str, list[str]] = await self._ask("faults_fired")
+        return fired
 
     async def operate(self, action: str, *args: Any) -> Any:
         """`Operator.<action>(*args)` in the child; its result, or its OperatorError."""
@@ -278,11 +319,18 @@ def _answer(
     if name == "arm_started":
         _answer_when_arm_moves(conn, cell)
         return
+    if name == "slip_in_transport":
+        _slip_when_arm_moves(conn, cell, *args)
+        return
     try:
         if name == "assembly_report":
             result: Any = cell.truth.assembly_report()
+        elif name == "part":
+            result = cell.truth.part(*args)
         elif name in OPERATOR_ACTIONS:
             result = getattr(cell.operator, name)(*args)
+        elif name in _FAULTS:
+            result = _FAULTS[name](cell, *args)
         else:
             raise ValueError(f"unknown sim request {name!r}")
     except Exception as exc:
@@ -304,3 +352,60 @@ def _answer_when_arm_moves(conn: multiprocessing.connection.Connection, cell: Si
         conn.send((True, engine.clock.now))
     else:
         engine.after_step.append(check)
+
+
+def _slip_when_arm_moves(
+    conn: multiprocessing.connection.Connection, cell: SimCell, within_s: float
+) -> None:
+    """Drop the held part at the first physics step that has the arm carrying it."""
+    engine = cell.engine
+    deadline = engine.clock.now + within_s
+
+    def carrying() -> bool:
+        return engine.arm.moving and engine.gripper.held_part is not None
+
+    def check() -> None:
+        if carrying():
+            engine.after_step.remove(check)
+            conn.send((True, (engine.gripper.slip(), engine.clock.now)))
+        elif engine.clock.now > deadline:
+            engine.after_step.remove(check)
+            error = TimeoutError(f"the arm carried no part within {within_s:g} sim seconds")
+            conn.send((False, error))
+
+    if carrying():
+        conn.send((True, (engine.gripper.slip(), engine.clock.now)))
+    else:
+        engine.after_step.append(check)
+
+
+def _refuse_galil(cell: SimCell, controller: str, prefix: str, code: int, count: int) -> None:
+    target = cell.gripper_controller if controller == "gripper" else cell.fixture_controller
+    target.faults.refuse(prefix, code, count)
+
+
+def _bad_frames(cell: SimCell, kind: str, count: int) -> None:
+    cell.camera_server.faults.arm(kind, count)
+
+
+def _tactile_off(cell: SimCell, grasps: int) -> None:
+    cell.engine.gripper.tactile_fault.arm(grasps)
+
+
+def _faults_fired(cell: SimCell) -> dict[str, list[str]]:
+    tactile = cell.engine.gripper.tactile_fault.fired
+    return {
+        "gripper": list(cell.gripper_controller.faults.fired),
+        "fixture": list(cell.fixture_controller.faults.fired),
+        "camera": list(cell.camera_server.faults.fired),
+        "tactile": ["grasp without contact"] * tactile,
+    }
+
+
+_FAULTS: dict[str, Callable[..., Any]] = {
+    "refuse_galil": _refuse_galil,
+    "bad_frames": _bad_frames,
+    "tactile_off": _tactile_off,
+    "faults_fired": _faults_fired,
+}
+"""Pipe requests arming device faults (sim.faults), answered at once."""

@@ -18,6 +18,7 @@ import structlog
 
 from drivers.galil.io_map import GRIPPER
 from sim.attachments import Attachment, Attachments, contact_forces
+from sim.faults import TactileFault
 from sim.servo import ServoAxis, ServoTuning
 from sim.servo_plant import ServoPlant
 from sim.settings import GripperPlantSettings
@@ -78,13 +79,15 @@ class GripperPlant(ServoPlant):
         """(part, finger link) pairs with contacts off since a drop, until they separate."""
         self._grip_at: dict[str, float] = {}
         self._lost_for = 0.0
+        self.tactile_fault = TactileFault()
+        """Injected dead pads (sim.faults): the inputs read no contact, the hold is unchanged."""
 
     # --- MotorPlant ---------------------------------------------------------------------
 
     def digital_input(self, n: int) -> int:
         for axis in FINGER_AXES:
             if GRIPPER.inputs[f"tactile_{axis.lower()}"] == n:
-                return 0 if self.pad_pressed(axis) else 1
+                return 0 if self.pad_pressed(axis) and not self.tactile_fault.dead else 1
         return 1
 
     # --- state for the sim and the ground truth -------------------------------------------
@@ -130,6 +133,25 @@ class GripperPlant(ServoPlant):
         self._update_hold(dt)
         if self._overlapping:
             self._restore_contacts()
+        if self.tactile_fault.dead:
+            self.tactile_fault.update(any(self._servos[a].servo_on for a in FINGER_AXES))
+
+    def slip(self) -> str:
+        """The held part slips out of the fingers now (an injected fault); returns its name.
+
+        Dropped as a release drops it: the grip constraint goes and the fingers' contacts
+        with the part stay off until they have separated, so it falls clear of the pads.
+        """
+        held = self._held
+        if held is None:
+            raise ValueError("gripper: no part held to slip")
+        part = self._world.parts.get(held.part)
+        self._attachments.detach(held)
+        if part is not None:
+            self._overlapping.update(self._finger_links(part.body, self._grip_at))
+        self._held = None
+        log.info("sim.gripper_slip", part=held.part)
+        return held.part
 
     def _touching(self, body: int, threshold: float) -> int:
         """Fingers pressing on a body: pad force over the threshold, motor on (a limp finger

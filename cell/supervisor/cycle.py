@@ -429,6 +429,8 @@ class OperationCycle:
                 op, config, grasp.fingers, grasp.opening_mm, grasp.poses, attempt
             )
             if grasped is not None:
+                # Off the table now: no longer in the way of the next part's fingers.
+                self.ctx.seen.pop(part.name, None)
                 frame = located_frame(detection.located, part)
                 if part.shape is Shape.DISK and "tactile_centre_mm" in grasped:
                     frame = self._felt(frame, grasp.poses.grasp, grasped["tactile_centre_mm"])
@@ -491,7 +493,8 @@ class OperationCycle:
                 "grasp": pose_dict(plan.poses.grasp),
             }
 
-        await self._step("grasp_plan", go, op, {"located": located_dict(located)})
+        inputs = {"located": located_dict(located), "keep_clear_of": [o.part for o in others]}
+        await self._step("grasp_plan", go, op, inputs)
         return result[0]
 
     async def _grasp(

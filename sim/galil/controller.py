@@ -26,6 +26,7 @@ from drivers.galil.protocol import (
 from sim.galil import errors
 from sim.galil.errors import DmcError
 from sim.galil.expressions import store
+from sim.galil.faults import CommandFaults
 from sim.galil.interpreter import HANDLE_LETTERS, Strand, execute
 from sim.galil.motion import Axis
 from sim.galil.parser import AXES, Keyword, parse_statement
@@ -128,6 +129,8 @@ class DmcController:
         self.on_message: MessageSink | None = None
         self.internal_errors = 0
         """Python exceptions caught while executing (always a bug; answered with error 1)."""
+        self.faults = CommandFaults(name)
+        """Host commands armed to be refused (sim.galil.faults), as if the controller had."""
         self._pending: list[HostCommand] = []
         self._lock = threading.RLock()
         self._forward = dict.fromkeys(AXES, False)
@@ -460,6 +463,9 @@ class DmcController:
                 continue
             text = command.statements[command.index]
             try:
+                injected = self.faults.refusal(text)
+                if injected is not None:
+                    raise injected
                 statement = parse_statement(text)
                 data = execute(self, strand, statement)
             except DmcError as exc:

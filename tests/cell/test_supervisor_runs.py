@@ -371,3 +371,15 @@ async def test_a_failed_placement_check_holds_and_is_checked_again_after_the_cor
         assert checks == [False, False, True]
     finally:
         await cell.service.close()
+
+
+async def test_a_part_picked_up_is_no_longer_kept_clear_of(cell: Cell) -> None:
+    with cell.bus.subscribe() as sub:
+        job_id = await start_job(cell)
+        await submit(cell, job_id, sub)
+        await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
+    steps = cell.service.services.store.repo.list_steps(job_id)
+    clear_of = {s.operation: s.inputs["keep_clear_of"] for s in steps if s.name == "grasp_plan"}
+    assert "small_gear" in clear_of["fix_shaft"]
+    assert "shaft" not in clear_of["mount_small_gear"]
+    assert clear_of["mount_big_gear"] == []

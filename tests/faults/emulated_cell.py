@@ -18,7 +18,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import httpx
-import pytest
 from host_commands import motion_commands
 from processes import Follower, Message, ServeProcess, event_of, job_events, write_serve_config
 from proxy import FaultProxy
@@ -36,14 +35,9 @@ PHASE_TIMEOUT_S = 240.0
 """Per wait for one event (loaded CI machine; a healthy run needs a few seconds)."""
 OPERATOR_RETRIES = 2
 RETRYABLE = frozenset({"grasp_failed", "no_grasp"})
-PIN_ENDS = tuple(
-    f"held before the end of the job: {reason}"
-    for reason in ("insert_pin: placement check failed", "the cross-hole does not line up")
-)
-"""The emulated pin's insertion (README, "Status against the emulated cell"): the pin missed
-the cross-hole, or the fixture's turns did not line the hole up."""
 """Prompts the emulated cell raises now and then without any injected fault (a fumbled
-grasp): the scripted operator answers "retry" a few times, as in the SIGKILL test."""
+grasp): the scripted operator answers "retry" a few times, as in the SIGKILL test; a pin
+that missed the cross-hole it pushes through by hand, as that prompt asks."""
 GALIL = ("gripper", "fixture")
 SIM_PORT = {"arm": "rapid", "gripper": "gripper", "fixture": "fixture", "camera": "camera"}
 
@@ -161,8 +155,9 @@ class Job:
         return message
 
     async def operate_until(self, predicate: Callable[[Message], bool], what: str) -> Message:
-        """Like `until`, answering "retry" to the fumbled-grasp prompts on the way; any
-        other hold fails the test with its reason."""
+        """Like `until`, answering the fumbled-grasp prompts ("retry") and a missed pin's
+        (pushed through by hand, "done") on the way; any other hold fails the test with its
+        reason."""
         while True:
             message = await self.until(
                 lambda m: predicate(m) or event_of("state", state="Held")(m), what
@@ -175,31 +170,22 @@ class Job:
                 if m["type"] == "prompt" and m["data"].get("job_id") == self.id
             ]
             prompt = prompts[-1] if prompts else {}
-            retryable = prompt.get("kind") in RETRYABLE and prompt.get("open")
+            pin_missed = prompt.get("kind") == "placement" and prompt.get("part") == "pin"
+            retryable = (prompt.get("kind") in RETRYABLE or pin_missed) and prompt.get("open")
             if not retryable or not self.retries or prompt["prompt_id"] in self.answered:
                 raise AssertionError(f"held before {what}: {message['data']['reason']}")
             self.retries -= 1
-            await self.answer(prompt["prompt_id"], "retry")
+            if pin_missed:
+                await self.cell.sim.operate("insert_pin", "pin")
+            await self.answer(prompt["prompt_id"], "done" if pin_missed else "retry")
 
     async def completes(self) -> Message:
-        """Follows the job to its end; asserts Complete and the sim's ground truth. The one
-        other end reported (as an expected failure, by name) is the emulated pin's insertion
-        (README, "Status against the emulated cell"), long after the fault: held at the
-        hole's alignment or the pin's placement check, or that check fooled and the pin
-        alone missing at the end."""
-        try:
-            end = await self.operate_until(
-                state_event("Complete", "Aborted", "Stopped"), "the end of the job"
-            )
-        except AssertionError as exc:
-            if str(exc).startswith(PIN_ENDS):
-                pytest.xfail(f"the emulated pin's insertion: {exc}")
-            raise
+        """Follows the job to its end; asserts Complete and the sim's ground truth."""
+        end = await self.operate_until(
+            state_event("Complete", "Aborted", "Stopped"), "the end of the job"
+        )
         assert end["data"]["state"] == "Complete", end["data"]
         report = await self.cell.sim.assembly_report()
-        failed = [c.name for c in report.failures()]
-        if failed and all(name.startswith("pin") for name in failed):
-            pytest.xfail(f"the pin's check passed a pin that missed the hole: {report}")
         assert report.ok, str(report)
         return end
 
