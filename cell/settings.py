@@ -180,6 +180,42 @@ class MotionSettings(_Section):
         "60 mm from the flange, centre 131 mm): a gear is let go where the palm still clears "
         "the shaft's top, and slides the rest of the way down.",
     )
+    refix_tip_above_jaws_mm: float = Field(
+        default=3.0,
+        ge=0,
+        description="Re-fix (alternative sequence): the fingertips' gap above the fixture's "
+        "top when the fingers close round the shaft's base, on top of the upside-down "
+        "subassembly (the jaws still hold the small gear just below).",
+    )
+    lay_down_gap_mm: float = Field(
+        default=2.0,
+        ge=0,
+        description="Re-fix: the least gap between the table and the lowest point of the "
+        "subassembly, or of the hand holding it, when it is let go lying at the put-down "
+        "place.",
+    )
+    put_down_aside_mm: float = Field(
+        default=150.0,
+        description="Re-fix: the put-down place is the layout's output place (free until the "
+        "end of the job) moved this far round the robot, counter-clockwise (negative: "
+        "clockwise), clear of the output place's 150 mm marking (laid inside it, the part "
+        "was once not found by the look, likely merged with the marking it touched). 0 "
+        "lays it down on the output place itself.",
+    )
+    laid_seen_within_mm: float = Field(
+        default=25.0,
+        gt=0,
+        description="Re-fix: a lying shaft seen this close to where the subassembly was laid "
+        "down is it (its side offset and yaw correct the regrasp); none that close, and the "
+        "regrasp goes where it was laid.",
+    )
+    regrasp_grip_from_base_mm: float = Field(
+        default=75.0,
+        gt=0,
+        description="Re-fix: where along the lying subassembly, from the base's end face, "
+        "the fingers take the shaft's body (clear of the small gear, which ends 35 mm from "
+        "it, and of the cross-hole, 110 mm from it).",
+    )
     path_step_mm: float = Field(
         default=2.0, gt=0, description="Waypoint spacing when a straight path is checked."
     )

@@ -63,6 +63,12 @@ class GripperGeometry(_Section):
         description="Flange to the palm's finger face along tool z: the palm must stay above "
         "the part's top, which limits how deep the fingers reach around it.",
     )
+    palm_radius_mm: float = Field(
+        default=45.0,
+        gt=0,
+        description="Radius of the palm (a cylinder from the flange to the palm's finger "
+        "face): with the tool level it reaches this far below the tool axis.",
+    )
     pair_offset_mm: float = Field(
         default=25.0,
         ge=0,

@@ -22,7 +22,7 @@ import numpy as np
 import structlog
 
 from cell.grasp.located import pin_in_holder
-from cell.grasp.model import GraspPlan, GraspPoses, LocatedPart
+from cell.grasp.model import GraspPlan, GraspPoses, LocatedPart, Orientation
 from cell.grasp.poses import grasp_poses
 from cell.grasp.retry import TriedGrasp, tried, untried_plan
 from cell.supervisor.context import RunContext
@@ -37,7 +37,7 @@ from cell.supervisor.motions import (
     frame_of,
     located_frame,
     part_height,
-    side_rotation,
+    rot_z,
     tactile_centre,
 )
 from cell.supervisor.ports import CrossHole, Detection, NoGrasp, View
@@ -45,7 +45,6 @@ from cell.vision.pinhole import inspection_pose
 from drivers.devices.interfaces import FingerConfig, Frame, GripperState, JointTarget, Pose
 from drivers.galil.io_map import FINGER_ROTATION_DEG
 from drivers.rapid import irb140
-from drivers.rapid.irb140 import quat_from_matrix
 from plans.model import Operation, OperationKind, Part, Shape
 
 log = structlog.get_logger(__name__)
@@ -598,40 +597,32 @@ class OperationCycle:
         held = Held.at_grasp(part, frame, grasp.poses.grasp)
         return Pick(held, grasp, located, grasp.poses.lift)
 
-    async def pick_from_fixture(self, op: Operation, part: Part) -> Pick:
-        """The shaft (with what is on it) out of the fixture, from above."""
+    async def pick_from_fixture(
+        self, op: Operation, part: Part, heading: F64 | None = None
+    ) -> Pick:
+        """The shaft (with what is on it) out of the fixture, from above: the finished
+        assembly by its body, or (`heading` given) the upside-down subassembly of the
+        alternative sequence by its base, on top then, to be laid down along `heading`."""
         motions = self.ctx.motions
         motion = self.ctx.settings.supervisor.motion
-        offset = self.ctx.settings.grasp.gripper.centre_offset_mm
         upside_down = op.kind is OperationKind.REFIX
         frame = self.fixture_shaft_frame(upside_down)
-        x, y = (float(v) for v in motions.fixture_xy)
-        if upside_down:
-            # Taken from the side, level, so that it can be turned over about the tool axis.
+        if heading is not None:
             width = part.dimensions.get("base_diameter", part.dimensions["diameter"])
-            base = part.dimensions.get("base_height", 20.0)
-            grip = np.array([x, y, self.stack_top_z() + base / 2])
-            rotation = side_rotation(motions.outward(x, y))
-            flange = grip - rotation[:, 2] * offset
-            q = quat_from_matrix(rotation)
-            grasp_pose = Pose(tuple(float(v) for v in flange), q)  # type: ignore[arg-type]
-            poses = GraspPoses(
-                pregrasp=motions.backed_off(grasp_pose),
-                grasp=grasp_pose,
-                lift=motions.at_least(
-                    grasp_pose, grasp_pose.position_mm[2] + motion.lift_clearance_mm
-                ),
-            )
+            poses = self._base_grasp_poses(part, frame, heading)
+            config = FingerConfig.SMALL
         else:
+            x, y = (float(v) for v in motions.fixture_xy)
             grip_z = frame.origin[2] + motion.remove_grip_from_bottom_mm
             width = part.dimensions["diameter"]
             # Fingers close across the pin, not along it: tool x square to the cross-hole.
             yaw = self.ctx.progress.hole_axis_deg + 90.0
+            offset = self.ctx.settings.grasp.gripper.centre_offset_mm
             poses = grasp_poses(
                 (x, y, grip_z), yaw, offset, motion.approach_mm, motion.lift_clearance_mm
             )
+            config = FingerConfig(op.finger_config)
         opening = width + 2 * self.ctx.settings.grasp.opening_margin_mm + 20.0
-        config = FingerConfig(op.finger_config)
         fingers = 2 if config is FingerConfig.SMALL else 3
         if await self._grasp(op, config, fingers, opening, poses, attempt=0) is None:
             raise HoldRequired(
@@ -641,6 +632,248 @@ class OperationCycle:
             )
         await self.fixture_step("fixture_release", op)
         return Pick(Held.at_grasp(part, frame, poses.grasp), None, None, poses.lift)
+
+    # the re-fix: a regrasp on the table
+
+    async def regrasp_turned_over(self, op: Operation, part: Part) -> Pick:
+        """The alternative sequence's re-fix: the subassembly out of the fixture by its base
+        (on top), laid down lying at the put-down place, and taken again by the shaft's body
+        from above, as a lying shaft is; then it is fixed base down like the direct
+        sequence's shaft. One grasp cannot do it: the base is the only part above the jaws,
+        and a level grasp there puts the palm and the wrist into the fixture's housing."""
+        heading = self._lay_down_heading(part)
+        first = await self.pick_from_fixture(op, part, heading)
+        rest = await self.lay_down(op, first, heading)
+        return await self.pick_lying(op, part, await self.locate_laid(op, part, rest))
+
+    def _put_down_place(self) -> tuple[float, float, float]:
+        """Where the subassembly is laid down: beside the output place (free until the end
+        of the job), `put_down_aside_mm` from its centre counter-clockwise round the robot,
+        clear of the output place's marking, which the look could take for part of it."""
+        ox, oy, oz = self.ctx.layout.output.position_mm
+        out = self.ctx.motions.outward(ox, oy)
+        aside = self.ctx.settings.supervisor.motion.put_down_aside_mm
+        return ox - float(out[1]) * aside, oy + float(out[0]) * aside, oz
+
+    def _base_grasp_poses(self, part: Part, frame: Frame3, heading: F64) -> GraspPoses:
+        """Tool down round the upside-down shaft's base, the fingertips just over the jaws
+        (the base is all there is above them). The two facing fingers (B, C) close across
+        tool y; tool x along `heading`, so once the hand turns level to lay the subassembly
+        down they lie beside the base and open sideways, not down into the table."""
+        motions = self.ctx.motions
+        motion = self.ctx.settings.supervisor.motion
+        hand = self.ctx.settings.grasp.gripper
+        x, y = (float(v) for v in motions.fixture_xy)
+        base = part.dimensions.get("base_height", 20.0)
+        top = float(frame.origin[2])
+        low = motions.fixture_top_z + motion.refix_tip_above_jaws_mm
+        grip_z = max(top - base / 2, low + hand.fingertip_beyond_centre_mm)
+        yaw = math.degrees(math.atan2(heading[1], heading[0]))
+        return grasp_poses(
+            (x, y, grip_z), yaw, hand.centre_offset_mm, motion.approach_mm, motion.lift_clearance_mm
+        )
+
+    def _lay_down_heading(self, part: Part) -> F64:
+        """Base-to-tip direction to lay the subassembly down with: the first, of away from
+        the robot, across (either way) and toward it, for which the arm reaches every pose
+        of the lay-down and of the grasp that follows."""
+        px, py, _ = self._put_down_place()
+        out = self.ctx.motions.outward(px, py)
+        across = np.array([-out[1], out[0], 0.0])
+        frame = self.fixture_shaft_frame(True)
+        for heading in (out, across, -across, -out):
+            poses = self._base_grasp_poses(part, frame, heading)
+            held = Held.at_grasp(part, frame, poses.grasp)
+            rest, _, targets = self._lay_down_targets(held, heading)
+            again = self._lying_grasp_poses(rest)
+            wanted = (targets.above, targets.approach, targets.place, targets.retract)
+            look = self._laid_view(part, rest)[1]
+            regrasp = (self._raised(targets.retract), look, self._over(again), again.grasp)
+            if all(self._reachable(p) for p in (*wanted, *regrasp)):
+                return heading
+        raise HoldRequired(
+            "unreachable",
+            "no reachable way to lay the subassembly down beside the output place: put it in "
+            "the fixture base down by hand, then resume",
+            ("retry",),
+        )
+
+    def _lying_rest(self, held: Held, heading: F64) -> tuple[Frame3, float]:
+        """Where the subassembly comes to rest lying at the put-down place, and its lowest
+        point's height there if the hand still held it (palm, fingers or part).
+
+        It rests on the rim of the gear on its base end (larger than the base) and on the
+        shaft's tip, so its axis dips toward the tip (as `lying_frame` for the bare shaft);
+        the middle of its length is over the place."""
+        motions = self.ctx.motions
+        hand = self.ctx.settings.grasp.gripper
+        shaft = held.part
+        dims = shaft.dimensions
+        length = dims["length"]
+        radius = dims["diameter"] / 2
+        gears = [(self.ctx.plan.part(n), o) for n, o in self.ctx.progress.stack if n != shaft.name]
+        gear_radius = max((g.dimensions["diameter"] / 2 for g, _ in gears), default=radius)
+        rim_radius = max(gear_radius, dims.get("base_diameter", 0.0) / 2, radius)
+        rim_at = dims.get("base_height", 0.0) + sum(part_height(g, o) for g, o in gears)
+        tilt = math.atan2(rim_radius - radius, length - rim_at)
+        axis = heading * math.cos(tilt) - EZ * math.sin(tilt)
+        ox, oy, table_z = self._put_down_place()
+        origin_z = table_z + rim_radius * math.cos(tilt) + rim_at * math.sin(tilt)
+        origin_xy = np.array([ox, oy]) - heading[:2] * (length / 2) * math.cos(tilt)
+        target = motions.upright(held, np.array([origin_xy[0], origin_xy[1], origin_z]), axis)
+        # The hand at that pose: the palm's rims (a cylinder round the tool axis from the
+        # flange to its face) and the fingers beside the base (half a finger's width).
+        flange = frame_of(held.flange_for(target))
+        tool_z = flange.rotation[:, 2]
+        level = math.sqrt(max(0.0, 1.0 - float(tool_z[2]) ** 2))
+        palm_face = flange.origin + tool_z * hand.palm_length_mm
+        centre = flange.origin + tool_z * hand.centre_offset_mm
+        tip = centre + tool_z * hand.fingertip_beyond_centre_mm
+        palm_low = min(float(flange.origin[2]), float(palm_face[2])) - hand.palm_radius_mm * level
+        fingers_low = min(float(palm_face[2]), float(tip[2])) - hand.finger_width_mm / 2 * level
+        return target, min(palm_low, fingers_low, table_z)
+
+    def _lay_down_targets(self, held: Held, heading: F64) -> tuple[Frame3, float, PlaceTargets]:
+        """The rest pose, the drop (how far above it the hand lets go: the lowest point,
+        part or hand, `lay_down_gap_mm` over the table) and the flange targets."""
+        table_z = self._put_down_place()[2]
+        rest, lowest = self._lying_rest(held, heading)
+        stop = table_z + self.ctx.settings.supervisor.motion.lay_down_gap_mm - lowest
+        return rest, stop, self.ctx.motions.place_from_above(held, rest, table_z, stop)
+
+    async def lay_down(self, op: Operation, pick: Pick, heading: F64) -> Frame3:
+        """Carry the subassembly held by its base to the put-down place, turn it level on
+        the way, lower it until the lowest point (it, or the hand) is just above the table,
+        let go and back off along the tool. Returns where it comes to rest."""
+        rest, stop, targets = self._lay_down_targets(pick.held, heading)
+        lift = self.ctx.motions.at_least(pick.lift, self.ctx.layout.safe_height_mm)
+        await self.move_step("lift", lift, op, safe=False, fallback_joint_move=True)
+        await self.move_step("lay_down_carry", targets.above, op, linear=False, safe=False)
+        await self.move_step("lay_down_approach", targets.approach, op, safe=False)
+        await self.move_step("lay_down", targets.place, op, safe=False)
+        gripper = self.ctx.devices.devices.gripper
+
+        async def let_go() -> dict[str, Any]:
+            await self.ctx.devices.call("gripper", gripper.release)
+            await self.ctx.devices.refresh_gripper()
+            return {"drop_mm": round(stop, 2)}
+
+        await self._step("lay_down_release", let_go, op, safe=False)
+        await self.move_step("lay_down_retract", self._way_out(targets.retract), op)
+        # Straight up, level still: the transfer height is out of the arm's reach with the
+        # tool level this close to axis 1; `pick_lying` turns the tool down up there.
+        pose = self.ctx.devices.arm_pose or targets.retract
+        await self.move_step("lay_down_clear", self._raised(pose), op, fallback_joint_move=True)
+        return rest
+
+    def _raised(self, pose: Pose) -> Pose:
+        x, y, z = pose.position_mm
+        up = self.ctx.settings.supervisor.motion.lift_clearance_mm
+        return Pose((x, y, z + up), pose.quaternion)
+
+    def _over(self, poses: GraspPoses) -> Pose:
+        """The pregrasp raised to the transfer height: the hand turns tool down up there,
+        clear of the part it is about to take."""
+        return self.ctx.motions.at_least(poses.pregrasp, self.ctx.layout.safe_height_mm)
+
+    def _laid_view(self, part: Part, rest: Frame3) -> tuple[F64, Pose]:
+        """The middle of the laid-down shaft's length and the camera pose straight above it."""
+        motion = self.ctx.settings.supervisor.motion
+        middle = rest.origin + rest.rotation[:, 2] * part.dimensions["length"] / 2
+        top_z = float(middle[2]) + part.dimensions["diameter"] / 2
+        pose = self.ctx.motions.view_point(
+            float(middle[0]), float(middle[1]), top_z, motion.locate_height_mm
+        )
+        return middle, pose
+
+    async def locate_laid(self, op: Operation, part: Part, rest: Frame3) -> Frame3:
+        """Look at the laid-down subassembly from above: dropped the last millimetres, it
+        may have rolled or turned a little, and the fingers along it (B and C 25 mm either
+        side of A) need its line. The shaft's fit takes the gear at its base end for more
+        base, which pulls the fitted middle toward it: only the line across (the side
+        offset and the yaw) is taken from the look, the place along it stays the planned."""
+        motion = self.ctx.settings.supervisor.motion
+        middle, view_pose = self._laid_view(part, rest)
+        heading = rest.rotation[:, 2].copy()
+        heading[2] = 0.0
+        heading /= np.linalg.norm(heading)
+        seen: list[tuple[float, F64]] = []
+
+        async def go() -> dict[str, Any]:
+            seen.clear()
+            flange = await self._joints(self._ik(view_pose))
+            frame = await self._grab()
+            # Kept with the job: what the regrasp was corrected from.
+            save_png(self.ctx.job_dir / "laid_down.png", frame)
+            view = View("lay_down", frame, flange)
+            hits = [
+                d.located
+                for d in await self.ctx.finder.find(view, [part])
+                if d.located.part == part.name and d.located.orientation is Orientation.LYING
+            ]
+            near = [
+                h
+                for h in hits
+                if math.hypot(h.x_mm - middle[0], h.y_mm - middle[1]) <= motion.laid_seen_within_mm
+            ]
+            if not near:
+                return {"seen": False, "hits": len(hits)}
+            best = min(near, key=lambda h: math.hypot(h.x_mm - middle[0], h.y_mm - middle[1]))
+            planned = math.degrees(math.atan2(heading[1], heading[0]))
+            turn = (best.yaw_deg - planned + 90.0) % 180.0 - 90.0
+            off = np.array([best.x_mm - middle[0], best.y_mm - middle[1], 0.0])
+            side = off - heading * float(off @ heading)
+            seen.append((turn, side))
+            return {
+                "seen": True,
+                "yaw_turn_deg": round(turn, 2),
+                "side_mm": round(float(np.linalg.norm(side)), 2),
+                **located_dict(best),
+            }
+
+        await self._step("locate_laid", go, op, {"middle_mm": [round(float(v), 2) for v in middle]})
+        if not seen:
+            return rest
+        turn, side = seen[0]
+        spin = rot_z(math.radians(turn))
+        origin = middle + side + spin @ (rest.origin - middle)
+        return Frame3(spin @ rest.rotation, origin)
+
+    def _lying_grasp_poses(self, rest: Frame3) -> GraspPoses:
+        """Tool down over the laid-down shaft's body, `regrasp_grip_from_base_mm` along the
+        axis from the base's end face, tool x square to the axis (the fingers close across
+        it)."""
+        motion = self.ctx.settings.supervisor.motion
+        g = self.ctx.settings.grasp
+        axis = rest.rotation[:, 2]
+        x, y, z = (float(v) for v in rest.origin + axis * motion.regrasp_grip_from_base_mm)
+        yaw = math.degrees(math.atan2(float(axis[1]), float(axis[0]))) + 90.0
+        return grasp_poses(
+            (x, y, z),
+            yaw,
+            g.gripper.centre_offset_mm,
+            g.approach_distance_mm,
+            motion.lift_clearance_mm,
+        )
+
+    async def pick_lying(self, op: Operation, part: Part, rest: Frame3) -> Pick:
+        """Take the laid-down subassembly by the shaft's body from above, as a lying shaft is
+        taken (the long configuration: A on one side, B and C on the other along the axis)."""
+        g = self.ctx.settings.grasp
+        poses = self._lying_grasp_poses(rest)
+        await self.move_step("regrasp_above", self._over(poses), op, linear=False)
+        config = FingerConfig(op.finger_config)
+        fingers = 2 if config is FingerConfig.SMALL else 3
+        opening = part.dimensions["diameter"] + 2 * g.opening_margin_mm
+        grasped = await self._grasp(op, config, fingers, opening, poses, attempt=0)
+        if grasped is None:
+            raise HoldRequired(
+                "grasp_failed",
+                f"the {part.name} laid down at the put-down place was not gripped again: "
+                "put it in the fixture base down by hand, then resume",
+                ("retry",),
+            )
+        return Pick(Held.at_grasp(part, rest, poses.grasp), None, None, poses.lift)
 
     # the fixture
 
@@ -924,7 +1157,9 @@ class OperationCycle:
     async def _pick(self, op: Operation, part: Part) -> Pick:
         if part.shape is Shape.PIN:
             return await self.pick_pin(op, part)
-        if op.kind in (OperationKind.REMOVE, OperationKind.REFIX):
+        if op.kind is OperationKind.REFIX:
+            return await self.regrasp_turned_over(op, part)
+        if op.kind is OperationKind.REMOVE:
             return await self.pick_from_fixture(op, part)
         return await self.pick_from_table(op, part)
 

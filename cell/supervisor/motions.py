@@ -84,14 +84,6 @@ def rotation_about(axis: F64, angle_rad: float) -> F64:
     return result
 
 
-def side_rotation(reach_along: F64) -> F64:
-    """Tool z level along `reach_along`, tool x level across it, tool y up."""
-    z = np.array([reach_along[0], reach_along[1], 0.0])
-    z = z / np.linalg.norm(z)
-    x = np.array([-z[1], z[0], 0.0])
-    return np.column_stack([x, np.cross(z, x), z])
-
-
 def slerp(q0: F64, q1: F64, f: float) -> F64:
     """Quaternion interpolation as the controller's MoveL does it (shortest arc)."""
     dot = float(q0 @ q1)

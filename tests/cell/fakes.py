@@ -42,6 +42,11 @@ class World:
     held: str | None = None
     fixture: list[str] = field(default_factory=list)
     output: list[str] = field(default_factory=list)
+    carried: list[str] = field(default_factory=list)
+    """What the fixture held when its contents were taken out as one ("assembly")."""
+    laid: tuple[tuple[float, float], tuple[float, float]] | None = None
+    """The fixture's contents laid down lying on the table (the re-fix's regrasp): the
+    (x, y) of the end the gripper held and of the other end, along the tool axis."""
     pin_in_holder: bool = True
     flange: tuple[float, float, float] = (450.0, 0.0, 647.0)
     tool_z: tuple[float, float, float] = (0.0, 0.0, -1.0)
@@ -192,7 +197,10 @@ class FakeGripper:
         self.world.table.pop(name, None)
         if name == "pin":
             self.world.pin_in_holder = False
-        if name == "assembly":
+        if name == "assembly" and self.world.laid is not None:
+            self.world.laid = None
+        elif name == "assembly":
+            self.world.carried = list(self.world.fixture)
             self.world.fixture.clear()
         return ContactReport(fingers, (True,) * fingers, (10.0,) * fingers)
 
@@ -208,6 +216,8 @@ class FakeGripper:
         x, y, _ = self.world.layout.fixture.position_mm
         if self.world.fixture and math.hypot(x - fx, y - fy) < 40.0:
             return "assembly"
+        if self.world.laid is not None and _to_segment((fx, fy), *self.world.laid) < 20.0:
+            return "assembly"
         return None
 
     async def release(self) -> None:
@@ -215,8 +225,16 @@ class FakeGripper:
         if held is None:
             return
         ox, oy, _ = self.world.layout.output.position_mm
-        fx, fy = (self.world.flange[i] + 131.0 * self.world.tool_z[i] for i in (0, 1))
-        if held == "assembly" or math.hypot(ox - fx, oy - fy) < 200.0:
+        tx, ty, tz = self.world.tool_z
+        fx, fy = self.world.flange[0] + 131.0 * tx, self.world.flange[1] + 131.0 * ty
+        at_output = math.hypot(ox - fx, oy - fy) < 200.0
+        if held == "assembly" and at_output and abs(tz) < 0.5:
+            # Let go with the tool level: it lies on the table along the tool axis.
+            n = math.hypot(tx, ty)
+            self.world.laid = ((fx, fy), (fx + 120.0 * tx / n, fy + 120.0 * ty / n))
+        elif held == "assembly" and not at_output:
+            self.world.fixture.extend(self.world.carried)
+        elif held == "assembly" or at_output:
             self.world.output.append(held)
         else:
             self.world.fixture.append(held)
@@ -288,6 +306,16 @@ class FakeCamera:
 
     async def intrinsics(self) -> Intrinsics:
         return INTRINSICS
+
+
+def _to_segment(
+    point: tuple[float, float], a: tuple[float, float], b: tuple[float, float]
+) -> float:
+    """Distance from `point` to the segment a-b (all x, y)."""
+    p, start, end = np.array(point), np.array(a), np.array(b)
+    d = end - start
+    f = float(np.clip((p - start) @ d / float(d @ d), 0.0, 1.0))
+    return float(np.linalg.norm(p - (start + f * d)))
 
 
 def fake_devices(world: World) -> CellDevices:

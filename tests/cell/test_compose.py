@@ -23,7 +23,7 @@ import pytest
 import websockets
 import yaml
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.timeout(900)]
 
 ROOT = Path(__file__).resolve().parents[2]
 FLEXCELL = Path(sys.executable).with_name("flexcell")

@@ -15,7 +15,7 @@ from rich.console import Console
 from cell.demo import DemoResult, run_demo
 from cell.settings import load_settings
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.timeout(900)]
 
 DIRECT = ["fix_shaft", "mount_small_gear", "mount_big_gear", "insert_pin", "remove_assembly"]
 
@@ -54,11 +54,9 @@ async def test_step_up_gear_takes_the_alternative_without_a_prompt(tmp_path: Pat
     assert {"grasp", "fixture_fix", "verify"} <= steps_done(result, "fix_small_gear")
     # The shaft goes in base up through the clamped gear and the hollow turntable.
     assert {"grasp", "place", "release", "verify"} <= steps_done(result, "insert_shaft")
-    if result.state != "Complete":
-        # The re-fix cannot be done with one grasp in the emulated cell: the side grasp at
-        # the base, low over the fixture, puts the palm and the wrist into the fixture's
-        # housing, and more so once turned over (README, "Status against the emulated cell").
-        pytest.xfail(f"step-up route ended {result.state}: {result.prompts[-1]}")
+    # Turned over by a regrasp on the table: laid down lying, taken again, fixed base down.
+    regrasp = {"lay_down", "lay_down_release", "regrasp_above", "fixture_fix", "verify"}
+    assert regrasp <= steps_done(result, "refix_subassembly")
     completed(result)
     assert result.prompts == ["submit the workpieces"]
 

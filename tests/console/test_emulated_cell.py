@@ -132,6 +132,7 @@ async def first_visit_bytes(browser: Any, url: str) -> int:
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(900)
 async def test_operator_assembles_shaft_gear_pin_from_the_console(
     tmp_path: Path, browser: Any, artifacts: Path
 ) -> None:

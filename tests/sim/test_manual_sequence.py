@@ -32,7 +32,7 @@ from drivers.rapid import irb140
 from sim.cell import SimCell
 from sim.scenario import builtin_scenario
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.timeout(900)]
 
 SAFE_Z = 320.0
 
