@@ -19,9 +19,15 @@ GEAR += ["--orientation", "step_up", "--width", "45"]
 @pytest.fixture(autouse=True)
 def _restore_logging() -> Iterator[None]:
     # The command configures logging onto the runner's stderr, which closes afterwards.
+    # Unconfigured before, unconfigured after: another CLI in the same process (a later
+    # test) sets its own logging only when nobody has.
+    was_configured = structlog.is_configured()
     saved = structlog.get_config()
     yield
-    structlog.configure(**saved)
+    if was_configured:
+        structlog.configure(**saved)
+    else:
+        structlog.reset_defaults()
 
 
 def test_plan_as_json_is_the_executable_plan() -> None:
