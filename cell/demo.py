@@ -74,6 +74,8 @@ class ScriptedOperator:
 
     def __init__(self, sim: SimCellProcess) -> None:
         self.sim = sim
+        self.corrected: set[str] = set()
+        """Parts already corrected by hand once: a second failed check is not scripted."""
 
     async def act(self, prompt: dict[str, Any]) -> str | None:
         """The answer after doing what the prompt asks; None when no operator script fits."""
@@ -91,9 +93,13 @@ class ScriptedOperator:
         if kind == "turn_over" and part:
             await self.sim.operate("turn_over", part)
             return "done"
-        if kind == "placement" and part == "pin":
+        if kind == "placement" and part == "pin" and part not in self.corrected:
             # "correct the part by hand": a pin that missed is pushed through the hole.
-            await self.sim.operate("insert_pin", part)
+            self.corrected.add(part)
+            try:
+                await self.sim.operate("insert_pin", part)
+            except OperatorError:
+                return None
             return "done"
         return None
 

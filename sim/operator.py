@@ -93,17 +93,18 @@ class Operator:
         log.info("sim.operator_moved", part=name, region=region)
 
     def insert_pin(self, name: str) -> None:
-        """Push a pin (lying where it fell, or across the hole) through the cross-hole of the
-        shaft the fixture holds, centred, and let go of it there."""
-        self._free(name)
+        """Push a pin (lying where it fell, across the hole, or through it off centre) through
+        the cross-hole of the shaft the fixture holds, centred, and let go of it there."""
         w = self._engine.world
-        if w.parts[name].kind != "pin":
+        attachments = self._engine.attachments
+        if name in w.parts and w.parts[name].kind != "pin":
             raise OperatorError(f"{name} is a {w.parts[name].kind}, not a pin")
-        shafts = [
-            n for n in self._engine.attachments.held_by("fixture") if w.parts[n].kind == "shaft"
-        ]
+        shafts = [n for n in attachments.held_by("fixture") if w.parts[n].kind == "shaft"]
         if not shafts:
             raise OperatorError("no shaft in the fixture to push the pin into")
+        # Through the hole but off centre: it is slid along the hole, not lifted out.
+        attachments.detach_part_from(shafts[0], name)
+        self._free(name)
         shaft = w.part_matrix(shafts[0])
         hole = shaft[:3, 3] + shaft[:3, 2] * w.dims.shaft.cross_hole_z
         axis = shaft[:3, 0]

@@ -28,8 +28,10 @@ async def test_the_scripted_operator_answers_what_it_can_do_by_hand(
     assert await operator.act({"kind": "part_missing", "part": "big_gear"}) == "retry"
     with pytest.raises(OperatorError, match="already in the cell"):
         await sim.operate("place", "big_gear", "POS1")
-    # A pin that missed, with no shaft in the fixture: the hands cannot do it, and say why.
+    # A pin that missed, with no shaft in the fixture: the hands cannot do it (no answer,
+    # the demo then aborts), and the sim says why.
+    assert await operator.act({"kind": "placement", "part": "pin"}) is None
     with pytest.raises(OperatorError, match="no shaft in the fixture"):
-        await operator.act({"kind": "placement", "part": "pin"})
+        await sim.operate("insert_pin", "pin")
     assert await operator.act({"kind": "placement", "part": "small_gear"}) is None
     assert await operator.act({"kind": "grasp_failed", "part": "shaft"}) is None

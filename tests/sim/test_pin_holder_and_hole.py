@@ -95,5 +95,21 @@ async def test_the_operator_pushes_a_pin_that_missed_through_the_clamped_shafts_
         )
         assert off_axis < 0.1 and tilt < 0.1 and along < 0.1
         assert float(np.linalg.norm(w.part_matrix("shaft")[:3, 3] - shaft[:3, 3])) < 0.1
+        # Seated 3 mm off centre (the check wants 4 mm showing each side): slid back.
+        engine.attachments.detach_part_from("shaft", "pin")
+        m = w.part_matrix("pin")
+        off = m[:3, 3] + m[:3, 2] * 3.0
+        w.set_body_pose(
+            w.parts["pin"].body, tuple(float(v) for v in off), quat_from_matrix(m[:3, :3])
+        )
+        engine.assembly.step(w.dt)
+        assert engine.attachments.find("shaft", "pin") is not None
+        operator.insert_pin("pin")
+        await engine.run_for(0.2)
+        assert engine.attachments.find("shaft", "pin") is not None
+        _, _, along = ag.pin_relation(
+            w.part_matrix("shaft"), w.part_matrix("pin"), w.dims.shaft.cross_hole_z
+        )
+        assert along < 0.1
     finally:
         engine.close()
