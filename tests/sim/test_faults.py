@@ -9,7 +9,7 @@ from collections.abc import AsyncIterator
 
 import numpy as np
 import pytest
-from test_grasp import FULL, _arm_to, _down, _step_until
+from test_grasp import _arm_to, _down, _step_until, grasp_shaft
 
 from drivers.devices.camera import CameraError, HttpCamera, HttpCameraSettings
 from drivers.devices.interfaces import Frame, Intrinsics
@@ -150,20 +150,6 @@ def test_frame_faults_name_what_is_wrong_with_them() -> None:
 # -- the gripper: dead pads, a slipping part ---------------------------------------------------
 
 
-async def _grasp_shaft(e: SimEngine) -> None:
-    """Arm over the plain scenario's shaft, fingers closed on it (test_grasp's grasp)."""
-    s = GroundTruth(e).part_matrix("shaft")
-    grip = s[:3, 3] + s[:3, 2] * 60.0 + np.array([0.0, 0.0, 2.0])
-    rot = _down(s[:3, 2])
-    for axis in "ABC":
-        e.gripper.command(axis, 12000, True)
-    await _arm_to(e, grip + np.array([0, 0, 131.0 + 80.0]), rot)
-    await e.run_for(8.0)
-    await _arm_to(e, grip + np.array([0, 0, 131.0]), rot)
-    for axis in "ABC":
-        e.gripper.command(axis, FULL, True)
-
-
 def _tactile(e: SimEngine) -> list[int]:
     return [e.gripper.digital_input(n) for n in (1, 2, 3)]
 
@@ -171,7 +157,7 @@ def _tactile(e: SimEngine) -> list[int]:
 async def test_dead_pads_read_no_contact_for_one_grasp(plain_engine: SimEngine) -> None:
     e = plain_engine
     e.gripper.tactile_fault.arm(grasps=1)
-    await _grasp_shaft(e)
+    await grasp_shaft(e)
     # The fingers hold the shaft as ever; only the inputs say nothing touches.
     assert await _step_until(e, lambda: e.gripper.held_part == "shaft", 12.0)
     await e.run_for(0.5)
@@ -182,7 +168,7 @@ async def test_dead_pads_read_no_contact_for_one_grasp(plain_engine: SimEngine) 
         e.gripper.command(axis, e.gripper.position(axis), False)
     await e.run_for(0.1)
     assert e.gripper.tactile_fault.fired == 1 and not e.gripper.tactile_fault.dead
-    await _grasp_shaft(e)
+    await grasp_shaft(e)
     assert await _step_until(e, lambda: _tactile(e) == [0, 0, 0], 12.0)
 
 
@@ -203,7 +189,7 @@ async def test_the_held_part_slips_and_falls_clear_of_the_pads(plain_engine: Sim
     e, truth = plain_engine, GroundTruth(plain_engine)
     with pytest.raises(ValueError, match="no part held"):
         e.gripper.slip()
-    await _grasp_shaft(e)
+    await grasp_shaft(e)
     assert await _step_until(e, lambda: e.gripper.held_part == "shaft", 12.0)
     s = truth.part_matrix("shaft")
     lifted = GroundTruth(e).flange_matrix()[:3, 3] + np.array([0.0, 0.0, 100.0])
@@ -226,7 +212,7 @@ async def test_the_pipe_names_an_unknown_controller() -> None:
 
 async def test_a_slipped_part_put_back_is_grasped_again(plain_engine: SimEngine) -> None:
     e, truth = plain_engine, GroundTruth(plain_engine)
-    await _grasp_shaft(e)
+    await grasp_shaft(e)
     assert await _step_until(e, lambda: e.gripper.held_part == "shaft", 12.0)
     s = truth.part_matrix("shaft")
     lift = asyncio.ensure_future(
@@ -240,7 +226,7 @@ async def test_a_slipped_part_put_back_is_grasped_again(plain_engine: SimEngine)
     for axis in "ABC":
         e.gripper.command(axis, e.gripper.position(axis), False)
     await e.run_for(0.5)
-    await _grasp_shaft(e)
+    await grasp_shaft(e)
     assert await _step_until(e, lambda: e.gripper.held_part == "shaft", 12.0)
     await e.run_for(0.5)
     assert _tactile(e) == [0, 0, 0]

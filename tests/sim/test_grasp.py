@@ -39,11 +39,10 @@ def _down(axis: np.ndarray) -> np.ndarray:
     return np.column_stack([x, np.cross(z, x), z])
 
 
-async def test_closed_gripper_lifts_the_shaft_and_drops_it_when_released(
-    plain_engine: SimEngine,
-) -> None:
-    e, truth = plain_engine, GroundTruth(plain_engine)
-    s = truth.part_matrix("shaft")
+async def grasp_shaft(e: SimEngine) -> tuple[np.ndarray, np.ndarray]:
+    """Arm over the plain scenario's shaft, the fingers closing on it; the grip point and
+    the tool's rotation."""
+    s = GroundTruth(e).part_matrix("shaft")
     grip = s[:3, 3] + s[:3, 2] * 60.0 + np.array([0.0, 0.0, 2.0])
     rot = _down(s[:3, 2])
     for axis in "ABC":
@@ -53,6 +52,14 @@ async def test_closed_gripper_lifts_the_shaft_and_drops_it_when_released(
     await _arm_to(e, grip + np.array([0, 0, 131.0]), rot)
     for axis in "ABC":
         e.gripper.command(axis, FULL, True)
+    return grip, rot
+
+
+async def test_closed_gripper_lifts_the_shaft_and_drops_it_when_released(
+    plain_engine: SimEngine,
+) -> None:
+    e, truth = plain_engine, GroundTruth(plain_engine)
+    grip, rot = await grasp_shaft(e)
     assert await _step_until(e, lambda: e.gripper.held_part == "shaft", 12.0)
     await e.run_for(1.0)
     assert all(e.gripper.digital_input(n) == 0 for n in (1, 2, 3))
