@@ -51,7 +51,7 @@ import psutil
 import websockets
 from rich.console import Console
 
-from cell.demo import TERMINAL, ScriptedOperator
+from cell.demo import TERMINAL, ScriptedOperator, before_first_event
 from cell.logging import configure_logging
 from cell.serve import build_cell_service, serve_http
 from cell.settings import ApiToken, Endpoint, Settings, fresh_token, load_settings
@@ -399,16 +399,16 @@ class Soak:
         the job is Held: an answer or an abort sent while it is still Holding races the
         supervisor's own Holding -> Held transition (the job is left Held with its prompt
         answered, or Aborting for good)."""
-        last_seq = 0
+        last_seq = await before_first_event(client, job_id)
         operations = 0
         pending: dict[str, Any] | None = None
         while True:
-            url = f"{ws_url}&last_seq={last_seq}" if last_seq else ws_url
+            url = ws_url if last_seq is None else f"{ws_url}&last_seq={last_seq}"
             async with websockets.connect(url, max_size=None) as ws:
                 async for raw in ws:
                     message = json.loads(raw)
                     if message["seq"] is not None:
-                        last_seq = max(last_seq, message["seq"])
+                        last_seq = max(last_seq or 0, message["seq"])
                     data = message["data"]
                     if message["type"] == "snapshot" or data.get("job_id") != job_id:
                         continue

@@ -371,7 +371,8 @@ async def run(
             )
         )
         ws_url = f"ws://127.0.0.1:{listening.port}/api/v1/ws?token={token}"
-        created = await client.post("/api/v1/jobs", json={"plan": "shaft_gear_pin"})
+        # Started only once the load clients are polling, so both runs time the same cycle.
+        created = await client.post("/api/v1/jobs", json={"plan": "shaft_gear_pin", "start": False})
         created.raise_for_status()
         job_id = created.json()["id"]
         spec = LoadSpec(listening.url, token, f"/api/v1/jobs/{job_id}", ws_url, 200.0, 50)
@@ -381,6 +382,8 @@ async def run(
             stack.callback(end_load, load[0])
             await asyncio.to_thread(load[1].recv)  # the clients are connected and polling
         sim_start = sim.now
+        started = await client.post(f"/api/v1/jobs/{job_id}/commands", json={"command": "start"})
+        started.raise_for_status()
         watch = LoopWatch() if loop_watch else None
         if watch is not None:
             watch.start()

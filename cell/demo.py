@@ -18,7 +18,7 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Protocol
 
 import httpx
 import structlog
@@ -66,6 +66,10 @@ class DemoResult:
         }
 
 
+class PromptAnswerer(Protocol):
+    async def act(self, prompt: dict[str, Any]) -> str | None: ...
+
+
 class ScriptedOperator:
     """What the scenario's operator does when the cell asks for something.
 
@@ -108,21 +112,21 @@ async def follow_job(
     client: httpx.AsyncClient,
     ws_url: str,
     job_id: str,
-    operator: ScriptedOperator,
+    operator: PromptAnswerer,
     progress: Progress,
     prompts: list[str],
 ) -> str:
     """Follow the job's events until it ends; answer its prompts; return its final state."""
     task = progress.add_task("starting", total=None)
     answered: set[str] = set()
-    last_seq = 0
+    last_seq = await before_first_event(client, job_id)
     while True:
-        url = f"{ws_url}&last_seq={last_seq}" if last_seq else ws_url
+        url = ws_url if last_seq is None else f"{ws_url}&last_seq={last_seq}"
         async with websockets.connect(url, max_size=None) as ws:
             async for raw in ws:
                 message = json.loads(raw)
                 if message["seq"] is not None:
-                    last_seq = max(last_seq, message["seq"])
+                    last_seq = max(last_seq or 0, message["seq"])
                 data = message["data"]
                 if message["type"] == "snapshot" or data.get("job_id") != job_id:
                     continue
@@ -136,7 +140,7 @@ async def follow_job(
                     progress.update(task, description=f"{op}: {data['step']}")
                 elif message["type"] == "prompt" and data.get("open"):
                     prompt_id = data["prompt_id"]
-                    if prompt_id not in answered:
+                    if prompt_id not in answered and await _still_open(client, job_id, prompt_id):
                         answered.add(prompt_id)
                         prompts.append(data["text"])
                         answer = await operator.act(data)
@@ -165,6 +169,25 @@ async def follow_job(
                 elif message["type"] == "state" and data["state"] in TERMINAL:
                     return str(data["state"])
         # The server closed the socket (e.g. too slow): reconnect and catch up from last_seq.
+
+
+async def before_first_event(client: httpx.AsyncClient, job_id: str) -> int | None:
+    """The `last_seq` that replays the job from its first event (None: it has none yet).
+
+    A follower that connects after the job started must still see what it missed, a prompt
+    opened while the follower was getting ready above all: the plain snapshot would not.
+    """
+    first = await client.get(f"/api/v1/jobs/{job_id}/events", params={"limit": 1})
+    first.raise_for_status()
+    events = first.json()
+    return int(events[0]["seq"]) - 1 if events else None
+
+
+async def _still_open(client: httpx.AsyncClient, job_id: str, prompt_id: str) -> bool:
+    """A replayed prompt may have been answered or closed since: only act on an open one."""
+    job = await client.get(f"/api/v1/jobs/{job_id}")
+    job.raise_for_status()
+    return any(p["id"] == prompt_id and p["open"] for p in job.json()["prompts"])
 
 
 async def run_demo(settings: Settings, console: Console) -> DemoResult:

@@ -12,19 +12,13 @@ import pytest
 import websockets
 from cellkit import TOKENS, Cell, prompt_opened, state_is, wait_event
 
-from cell.serve import Listening, serve_http
+from cell.serve import Listening
 
 OPERATOR = ("operator-user", "operator")
 
 
 def auth(role: str) -> dict[str, str]:
     return {"Authorization": f"Bearer {TOKENS[role]}"}
-
-
-@pytest.fixture
-async def server(cell: Cell) -> AsyncIterator[Listening]:
-    async with serve_http(cell.service.app, "127.0.0.1", 0) as listening:
-        yield listening
 
 
 @pytest.fixture

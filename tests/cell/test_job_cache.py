@@ -15,7 +15,7 @@ import httpx
 import pytest
 from cellkit import TOKENS, Cell
 
-from cell.serve import Listening, serve_http
+from cell.serve import Listening
 from cell.store.repository import ALL_JOBS, Repository
 from cell.store.store import Store
 from cell.store.views import JobViews
@@ -28,12 +28,6 @@ async def store(tmp_path: Path) -> AsyncIterator[Store]:
     s = await Store.open(f"sqlite:///{tmp_path / 'db' / 'flexcell.db'}")
     yield s
     await s.close()
-
-
-@pytest.fixture
-async def server(cell: Cell) -> AsyncIterator[Listening]:
-    async with serve_http(cell.service.app, "127.0.0.1", 0) as listening:
-        yield listening
 
 
 @pytest.fixture
