@@ -142,9 +142,10 @@ class MotionSettings(_Section):
     read_back_at_target_mm: float = Field(
         default=0.1,
         gt=0,
-        description="After a lost arm link, a pose read back within this of the step's "
-        "target (and within read_back_at_target_deg, same configuration) means the IRC5 "
-        "finished the move: it is not sent again.",
+        description="A pose within this of a target (and within read_back_at_target_deg) "
+        "counts as at it: after a lost arm link, a pose read back there (same configuration) "
+        "means the IRC5 finished the move, so it is not sent again; a second look at the "
+        "pin from where the arm already is makes no move.",
     )
     read_back_at_target_deg: float = Field(
         default=0.1, gt=0, description="The orientation half of that test."

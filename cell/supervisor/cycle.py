@@ -135,18 +135,25 @@ class OperationCycle:
         pose, devices.arm_read_back = devices.arm_read_back, None
         if pose is None:
             return None
-        s = self.ctx.settings.supervisor.motion
-        off_mm = math.dist(pose.position_mm, position)
-        off_deg = irb140.quat_angle_deg(pose.quaternion, quaternion)
-        done = (
-            off_mm <= s.read_back_at_target_mm
-            and off_deg <= s.read_back_at_target_deg
-            and tuple(pose.config) == tuple(config)
-        )
+        off_mm, off_deg, at = self._at(pose, position, quaternion)
+        done = at and tuple(pose.config) == tuple(config)
         log.info(
             "arm_read_back_judged", done=done, off_mm=round(off_mm, 3), off_deg=round(off_deg, 3)
         )
         return pose if done else None
+
+    def _at(
+        self, pose: Pose, position: tuple[float, ...], quaternion: tuple[float, ...]
+    ) -> tuple[float, float, bool]:
+        """How far the pose is from the target (mm, deg), and whether that counts as at it."""
+        s = self.ctx.settings.supervisor.motion
+        off_mm = math.dist(pose.position_mm, position)
+        off_deg = irb140.quat_angle_deg(pose.quaternion, quaternion)
+        return (
+            off_mm,
+            off_deg,
+            off_mm <= s.read_back_at_target_mm and off_deg <= s.read_back_at_target_deg,
+        )
 
     async def _joints(self, joints: tuple[float, ...]) -> Pose:
         arm = self.ctx.devices.devices.arm
@@ -975,11 +982,7 @@ class OperationCycle:
         # Already there (a second look after the operator's correction): no move, since
         # rising level from a pose this low and close can leave the arm's reach.
         now = self.ctx.devices.arm_pose
-        there = now is not None and (
-            math.dist(now.position_mm, flange.position_mm) < 0.5
-            and irb140.quat_angle_deg(now.quaternion, flange.quaternion) < 0.5
-        )
-        if not there:
+        if now is None or not self._at(now, flange.position_mm, flange.quaternion)[2]:
             await self.rise_now()
             await self._joints(self._ik(flange))
         return await self._grab()
