@@ -6,6 +6,7 @@ holds; this registry is what the ground truth reports as "attached to".
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
@@ -13,6 +14,7 @@ from typing import Any
 import pybullet as p
 import structlog
 
+from sim.models.urdf import MM
 from sim.world import World
 
 log = structlog.get_logger(__name__)
@@ -150,6 +152,44 @@ def refix(world: World, attachment: Attachment) -> None:
         maxForce=info[10],
         physicsClientId=c,
     )
+
+
+def held_offset(world: World, attachment: Attachment) -> tuple[float, float]:
+    """How far (mm, deg) the attached part is from where its constraint holds it."""
+    pos, orn = _held_pose(world, attachment)
+    cpos, corn = p.getBasePositionAndOrientation(
+        world.parts[attachment.part].body, physicsClientId=world.client
+    )
+    d_pos, d_orn = p.multiplyTransforms(*p.invertTransform(pos, orn), cpos, corn)
+    angle = 2.0 * math.degrees(math.acos(min(1.0, abs(float(d_orn[3])))))
+    return math.dist(d_pos, (0.0, 0.0, 0.0)) / MM, angle
+
+
+def put_back(world: World, attachment: Attachment) -> None:
+    """Put the attached part exactly where its constraint holds it (its velocity stays)."""
+    pos, orn = _held_pose(world, attachment)
+    p.resetBasePositionAndOrientation(
+        world.parts[attachment.part].body, pos, orn, physicsClientId=world.client
+    )
+
+
+def saturated(world: World, attachment: Attachment) -> bool:
+    """Whether the constraint pushed at its force limit in the last step (overloaded)."""
+    c = world.client
+    limit = float(p.getConstraintInfo(attachment.constraint, physicsClientId=c)[10])
+    state = p.getConstraintState(attachment.constraint, physicsClientId=c)
+    return any(abs(float(v)) >= limit * (1.0 - 1e-6) for v in state[:3])
+
+
+def _held_pose(world: World, attachment: Attachment) -> tuple[Any, Any]:
+    """The part's centre-of-mass frame where its constraint holds it."""
+    c = world.client
+    info = p.getConstraintInfo(attachment.constraint, physicsClientId=c)
+    ppos, porn = _com_frame(c, int(info[0]), int(info[1]))
+    frame_pos, frame_orn = p.multiplyTransforms(ppos, porn, info[6], info[8])
+    inv_pos, inv_orn = p.invertTransform(info[7], info[9])
+    pos, orn = p.multiplyTransforms(frame_pos, frame_orn, inv_pos, inv_orn)
+    return pos, orn
 
 
 def shift_child(

@@ -51,14 +51,19 @@ class ServoPlant:
             self._joint_list = [joint for servo in self._servos.values() for joint in servo.joints]
         return self._joint_list
 
-    def _drive(self, client: int, body: int) -> None:
-        """Every axis' velocity demand and force limit to its joints (before stepSimulation)."""
+    def _demands(self) -> tuple[list[float], list[float]]:
+        """Each joint's velocity demand and force limit, in `_joints()` order: its axis'."""
         velocities: list[float] = []
         forces: list[float] = []
         for servo in self._servos.values():
             velocity, force = servo.drive()
             velocities += [velocity] * len(servo.joints)
             forces += [force] * len(servo.joints)
+        return velocities, forces
+
+    def _drive(self, client: int, body: int) -> None:
+        """Every axis' velocity demand and force limit to its joints (before stepSimulation)."""
+        velocities, forces = self._demands()
         # PyBullet keeps a motor's settings until they change (an axis at rest: most steps).
         if (velocities, forces) != self._motors:
             p.setJointMotorControlArray(

@@ -89,6 +89,20 @@ class FixturePlantSettings(_Model):
         5.0, gt=0, description="jaw normal force that counts as clamping"
     )
     release_debounce_s: float = Field(0.05, ge=0)
+    clamp_stop_tolerance_mm: float = Field(
+        0.02,
+        gt=0,
+        description="a pair stopped on the clamped part (its jaws no longer collide with it) "
+        "bears while its mean position is within this of where it met the part and its motor "
+        "pushes it closed with at least clamp_threshold_n",
+    )
+    clamp_hold_tolerance_mm: float = Field(
+        0.005,
+        gt=0,
+        description="a clamped part further than this from where the clamp holds it is put "
+        "back (unless a load overloads the clamp): the data sheet's +/-0.05 mm with margin",
+    )
+    clamp_hold_tolerance_deg: float = Field(0.01, gt=0, description="the same for its orientation")
     servo_gain_per_s: float = Field(100.0, gt=0, description="position loop gain (1/s)")
     servo_stiffness_n_per_mm: float = Field(500.0, gt=0)
     rotation_torque_nm: float = Field(7.5, gt=0, description="axis D max torque (data sheet)")
@@ -96,9 +110,9 @@ class FixturePlantSettings(_Model):
     jaw_contact_stiffness_n_per_m: float = Field(
         1e6,
         gt=0,
-        description="jaw-to-part contact as a spring (1 mm at 1000 N): the solver's default "
-        "rigid contact let the jaws sink 1 mm into a clamped part and shake it by 0.5 mm and "
-        "0.5 deg in its constraint",
+        description="jaw-to-part contact as a spring (1 mm at 1000 N) while the jaws close on "
+        "a part (once it is clamped they no longer touch it): the solver's default rigid "
+        "contact let the 1000 N jaws sink 1 mm into it",
     )
     jaw_contact_damping_n_s_per_m: float = Field(
         600.0, gt=0, description="damping of that spring (about critical for the parts' mass)"

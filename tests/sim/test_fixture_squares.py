@@ -17,7 +17,7 @@ from sim.settings import SimSettings
 LEAN_DEG = 4.0
 UPRIGHT_DEG = 0.2
 CENTRED_MM = 0.2
-"""What the jaws' contact springs leave of it once clamped (sim.settings, jaw_contact_*)."""
+"""What is left of the lean and the offset once clamped (the clamp holds the squared pose)."""
 
 
 async def clamp_leaning_shaft(engine: SimEngine, lean_deg: float) -> np.ndarray:
