@@ -68,6 +68,8 @@ class Pick:
     grasp: GraspPlan | None
     located: LocatedPart | None
     lift: Pose
+    preshape: tuple[FingerConfig, float]
+    """The finger configuration and opening the part was approached with."""
 
 
 def pose_dict(pose: Pose) -> dict[str, Any]:
@@ -441,7 +443,13 @@ class OperationCycle:
                 if part.shape is Shape.DISK and "tactile_centre_mm" in grasped:
                     frame = self._felt(frame, grasp.poses.grasp, grasped["tactile_centre_mm"])
                 held = Held.at_grasp(part, frame, grasp.poses.grasp)
-                return Pick(held, grasp, detection.located, grasp.poses.lift)
+                return Pick(
+                    held,
+                    grasp,
+                    detection.located,
+                    grasp.poses.lift,
+                    (grasp.config, grasp.opening_mm),
+                )
             failed.append(tried(grasp, detection.located))
         raise HoldRequired(
             "grasp_failed",
@@ -602,7 +610,7 @@ class OperationCycle:
             # exactly where it is taught: a millimetre matters against a 0.75 mm lead-in.
             frame = self._felt(frame, grasp.poses.grasp, grasped["tactile_centre_mm"])
         held = Held.at_grasp(part, frame, grasp.poses.grasp)
-        return Pick(held, grasp, located, grasp.poses.lift)
+        return Pick(held, grasp, located, grasp.poses.lift, (grasp.config, grasp.opening_mm))
 
     async def pick_from_fixture(
         self, op: Operation, part: Part, heading: F64 | None = None
@@ -638,7 +646,9 @@ class OperationCycle:
                 ("retry",),
             )
         await self.fixture_step("fixture_release", op)
-        return Pick(Held.at_grasp(part, frame, poses.grasp), None, None, poses.lift)
+        return Pick(
+            Held.at_grasp(part, frame, poses.grasp), None, None, poses.lift, (config, opening)
+        )
 
     # the re-fix: a regrasp on the table
 
@@ -880,7 +890,9 @@ class OperationCycle:
                 "put it in the fixture base down by hand, then resume",
                 ("retry",),
             )
-        return Pick(Held.at_grasp(part, rest, poses.grasp), None, None, poses.lift)
+        return Pick(
+            Held.at_grasp(part, rest, poses.grasp), None, None, poses.lift, (config, opening)
+        )
 
     # the fixture
 
@@ -1125,6 +1137,7 @@ class OperationCycle:
             progress.placed = True
             await self.ctx.save()
             if not clear_first:
+                await self._open_fingers(op, pick)
                 await self.move_step("retract", self._way_out(targets.retract), op)
             await self.rise(op)
         else:
@@ -1256,6 +1269,21 @@ class OperationCycle:
             return {}
 
         await self._step("release", go, op, safe=False)
+
+    async def _open_fingers(self, op: Operation, pick: Pick) -> None:
+        """Open to the approach's preshape before the way out: motors off leave the fingers
+        round the part, and a retract across it (sideways off a clamped shaft) would drag
+        them through it."""
+        gripper = self.ctx.devices.devices.gripper
+        config, opening_mm = pick.preshape
+
+        async def go() -> dict[str, Any]:
+            await self.ctx.devices.call("gripper", lambda: gripper.preshape(config, opening_mm))
+            await self.ctx.devices.refresh_gripper()
+            return {}
+
+        shape = {"config": int(config), "opening_mm": round(opening_mm, 2)}
+        await self._step("open", go, op, shape, safe=False)
 
     def _update_stack(self, op: Operation, part: Part) -> None:
         stack = self.ctx.progress.stack

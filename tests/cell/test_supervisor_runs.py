@@ -101,7 +101,7 @@ async def test_small_gear_step_up_switches_to_the_alternative(tmp_path: Path) ->
             *("lay_down_carry", "lay_down_approach", "lay_down", "lay_down_release"),
             *("lay_down_retract", "lay_down_clear", "locate_laid", "regrasp_above"),
             *("pregrasp", "preshape", "approach", "grasp", "lift", "midpoint", "place"),
-            *("release", "fixture_fix", "retract", "clear", "verify"),
+            *("release", "fixture_fix", "open", "retract", "clear", "verify"),
         ]
         assert world.laid is None
         assert world.output == ["assembly"]

@@ -266,7 +266,9 @@ async def test_camera_stall_suspends_and_resumes(run: Callable[..., object]) -> 
 
 async def test_galil_error_reply_holds_with_the_tc1_text(run: Callable[..., object]) -> None:
     faults = Faults()
-    fault = faults.inject(Fault("gripper", "preshape", "error", skip=1))
+    # The third preshape: the shaft's grasp, the fingers opened after it is fixed, then the
+    # small gear's grasp.
+    fault = faults.inject(Fault("gripper", "preshape", "error", skip=2))
     r: Run = await run(faults)  # type: ignore[misc]
     held = await r.reaches("Held", after=r.events.seen[0])
     # The first Held is the submit prompt's; wait for the fault's.
