@@ -43,25 +43,13 @@ import structlog
 
 from drivers.rapid.irb140 import quat_from_matrix
 from sim import assembly_geometry as ag
-from sim.attachments import Attachments, refix, shift_child
+from sim.attachments import Attachments, refix
 from sim.models.urdf import MM
 from sim.part_dims import GearDims
 from sim.settings import AssemblySettings
 from sim.world import World
 
 log = structlog.get_logger(__name__)
-
-
-def _rotation_onto(a: ag.Matrix, b: ag.Matrix) -> ag.Matrix:
-    """The smallest rotation taking unit vector a onto unit vector b (|a - b| small)."""
-    v = np.cross(a, b)
-    s, c = float(np.linalg.norm(v)), float(a @ b)
-    if s < 1e-12:
-        return np.eye(3)
-    k = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]]) / s
-    angle = math.atan2(s, c)
-    result: ag.Matrix = np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
-    return result
 
 
 def _entry_offset(rel: ag.AxisRelation, g: GearDims) -> float:
@@ -162,7 +150,7 @@ class AssemblyRules:
                     if s_matrix is None:
                         s_matrix = w.part_matrix(shaft.name)
                     if part.kind == "pin":
-                        apart = self._pin(shaft.name, s_matrix, part.name)
+                        apart = self._pin(shaft.name, s_matrix, part.name, dt)
                     else:
                         apart = self._gear(shaft.name, s_matrix, part.name, part.kind, dt)
                 if apart:
@@ -338,7 +326,7 @@ class AssemblyRules:
         a = s_matrix[:3, 2]
         g_matrix = w.part_matrix(name)
         z = g_matrix[:3, 2]
-        rotation = _rotation_onto(z, a if float(z @ a) > 0 else -a) @ g_matrix[:3, :3]
+        rotation = ag.rotation_onto(z, a if float(z @ a) > 0 else -a) @ g_matrix[:3, :3]
         pivot = g_matrix[:3, 3] + z * pivot_mm
         on_axis = s_matrix[:3, 3] + a * float((pivot - s_matrix[:3, 3]) @ a)
         origin = on_axis - rotation[:3, 2] * pivot_mm
@@ -371,7 +359,7 @@ class AssemblyRules:
         g_matrix = w.part_matrix(gear)
         a = s_matrix[:3, 2]
         zg = g_matrix[:3, 2]
-        rotation = _rotation_onto(a, zg if float(zg @ a) > 0 else -zg) @ s_matrix[:3, :3]
+        rotation = ag.rotation_onto(a, zg if float(zg @ a) > 0 else -zg) @ s_matrix[:3, :3]
         pivot = g_matrix[:3, 3] + zg * pivot_mm
         along = float((pivot - s_matrix[:3, 3]) @ a)
         point = s_matrix[:3, 3] + a * along
@@ -392,7 +380,7 @@ class AssemblyRules:
         p.resetBaseVelocity(body, velocity, spin, physicsClientId=c)
         refix(w, attachment)
 
-    def _pin(self, shaft: str, s_matrix: ag.Matrix, name: str) -> bool:
+    def _pin(self, shaft: str, s_matrix: ag.Matrix, name: str, dt: float) -> bool:
         """Apply the rules to one pin; True as `_gear`."""
         w, s = self._world, self._settings
         held = self._held(name)
@@ -405,7 +393,11 @@ class AssemblyRules:
         off_axis, tilt, along = ag.pin_relation(s_matrix, pin_matrix, d.shaft.cross_hole_z)
         clearance = ag.radial_clearance(d.shaft.cross_hole_diameter, d.pin.diameter)
         max_tilt = math.degrees(math.atan2(2 * clearance, d.shaft.diameter))
-        reach = d.pin.length / 2 + d.shaft.diameter / 2 + 1.0
+        # The leading end 1 mm from the hole's mouth, or there within this step: the arm
+        # pushes at 500 mm/s, 2 mm a step, and a pin first judged with its end already on the
+        # hole's edge had been struck there, tipped by up to 3 deg in the fingers.
+        closing = max(0.0, self._pin_closing_mm_s(name, shaft, s_matrix, pin_matrix)) * dt
+        reach = d.pin.length / 2 + d.shaft.diameter / 2 + 1.0 + closing
         guide = ag.pin_guide_tolerance(d)
         inside = off_axis <= d.shaft.cross_hole_diameter / 2
         if not held and inside and along <= s.pin_centre_tolerance_mm:
@@ -428,10 +420,10 @@ class AssemblyRules:
             else:
                 self._missed.discard(name)
             return True
-        if held and off_axis > s.slack_mm and along <= reach:
+        if held and (off_axis > s.slack_mm or tilt > s.slack_deg) and along <= reach:
             # Entering or in the hole: the hole's chamfer and walls guide the pin, which
-            # shifts in the fingers onto the hole's axis.
-            self._align_pin(s_matrix, name, pin_matrix)
+            # shifts and turns in the fingers onto the hole's axis.
+            self._align_pin(shaft, s_matrix, name, pin_matrix)
             return False
         return True
 
@@ -452,7 +444,7 @@ class AssemblyRules:
         axis = s_matrix[:3, 0]
         z = pin_matrix[:3, 2]
         target = axis if float(z @ axis) > 0 else -axis
-        rotation = _rotation_onto(z, target) @ pin_matrix[:3, :3]
+        rotation = ag.rotation_onto(z, target) @ pin_matrix[:3, :3]
         origin = hole_point + axis * float((pin_matrix[:3, 3] - hole_point) @ axis)
         w.set_body_pose(
             w.parts[name].body,
@@ -460,12 +452,28 @@ class AssemblyRules:
             quat_from_matrix(rotation),
         )
 
-    def _align_pin(self, s_matrix: ag.Matrix, name: str, pin_matrix: ag.Matrix) -> None:
+    def _align_pin(self, shaft: str, s_matrix: ag.Matrix, name: str, pin_matrix: ag.Matrix) -> None:
+        """Put a held pin on the hole's axis at once and grip it there (`refix`). Pulled there
+        by the grip constraint instead, its leading end met the hole's edge on the way."""
         w = self._world
-        hole_point = s_matrix[:3, 3] + s_matrix[:3, 2] * w.dims.shaft.cross_hole_z
-        axis = s_matrix[:3, 0]
-        d = pin_matrix[:3, 3] - hole_point
-        radial = d - float(d @ axis) * axis
         attachment = self._attachments.find("gripper", name)
-        if attachment is not None:
-            shift_child(w, attachment, (-float(radial[0]), -float(radial[1]), -float(radial[2])))
+        if attachment is None:
+            return
+        body = w.parts[name].body
+        velocity, spin = p.getBaseVelocity(body, physicsClientId=w.client)
+        self._lay_in_hole(s_matrix, name, pin_matrix)
+        p.resetBaseVelocity(body, velocity, spin, physicsClientId=w.client)
+        _drop_stale_contacts(w.client, body, w.parts[shaft].body)
+        refix(w, attachment)
+
+    def _pin_closing_mm_s(
+        self, name: str, shaft: str, s_matrix: ag.Matrix, pin_matrix: ag.Matrix
+    ) -> float:
+        """How fast a pin's middle nears the shaft's axis along the cross-hole (mm/s)."""
+        c = self._world.client
+        v, _ = p.getBaseVelocity(self._world.parts[name].body, physicsClientId=c)
+        vs, _ = p.getBaseVelocity(self._world.parts[shaft].body, physicsClientId=c)
+        hole_point = s_matrix[:3, 3] + s_matrix[:3, 2] * self._world.dims.shaft.cross_hole_z
+        axis = s_matrix[:3, 0]
+        side = 1.0 if float((pin_matrix[:3, 3] - hole_point) @ axis) > 0 else -1.0
+        return -side * float((np.asarray(v) - np.asarray(vs)) @ axis) / MM

@@ -51,6 +51,18 @@ def relation(shaft: Matrix, part: Matrix) -> AxisRelation:
     return AxisRelation(lateral, tilt, axial, dot > 0)
 
 
+def rotation_onto(a: Matrix, b: Matrix) -> Matrix:
+    """The smallest rotation taking unit vector a onto unit vector b (|a - b| small)."""
+    v = np.cross(a, b)
+    s, c = float(np.linalg.norm(v)), float(a @ b)
+    if s < 1e-12:
+        return np.eye(3)
+    k = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]]) / s
+    angle = math.atan2(s, c)
+    result: Matrix = np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
+    return result
+
+
 def radial_clearance(bore_diameter: float, shaft_diameter: float) -> float:
     return (bore_diameter - shaft_diameter) / 2
 

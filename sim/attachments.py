@@ -190,20 +190,3 @@ def _held_pose(world: World, attachment: Attachment) -> tuple[Any, Any]:
     inv_pos, inv_orn = p.invertTransform(info[7], info[9])
     pos, orn = p.multiplyTransforms(frame_pos, frame_orn, inv_pos, inv_orn)
     return pos, orn
-
-
-def shift_child(
-    world: World, attachment: Attachment, offset_mm: tuple[float, float, float]
-) -> None:
-    """Move an attached part by a world-frame offset relative to its holder (compliance)."""
-    c = world.client
-    body = world.parts[attachment.part].body
-    info = p.getConstraintInfo(attachment.constraint, physicsClientId=c)
-    pivot = info[7]
-    _, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
-    inv_pos, inv_orn = p.invertTransform([0, 0, 0], orn)
-    local, _ = p.multiplyTransforms(inv_pos, inv_orn, [v * 1e-3 for v in offset_mm], [0, 0, 0, 1])
-    new_pivot = [pivot[i] - local[i] for i in range(3)]
-    p.changeConstraint(
-        attachment.constraint, jointChildPivot=new_pivot, maxForce=info[10], physicsClientId=c
-    )

@@ -6,19 +6,25 @@ finger's pad presses on something with at least the threshold normal force. A pa
 (fixed to the palm by a constraint) once at least `hold_min_fingers` powered pads press on
 it, and stays held while that many of those fingers stay powered and closed; it drops as
 soon as fewer than that stay powered (motors off), or once they have been opened from where
-they closed for the debounce time.
+they closed for the debounce time. The pads square the part they close on to their closing
+lines before it is fixed (`_square_in_pads`), as flat pads squeezing a cylinder do.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 
+import numpy as np
 import pybullet as p
 import structlog
 
 from drivers.galil.io_map import GRIPPER
+from drivers.rapid.irb140 import quat_from_matrix
+from sim import assembly_geometry as ag
 from sim.attachments import Attachment, Attachments, contact_forces
 from sim.faults import TactileFault
+from sim.models.urdf import MM
 from sim.servo import ServoAxis, ServoTuning
 from sim.servo_plant import ServoPlant
 from sim.settings import GripperPlantSettings
@@ -201,6 +207,7 @@ class GripperPlant(ServoPlant):
                     for axis, forces in self._pad_forces.items()
                     if forces.get(part.body, 0.0) >= s.tactile_threshold_n
                 }
+                self._square_in_pads(part.name, part.body, self._grip_at)
                 self._held = self._attachments.attach(
                     "gripper",
                     part.name,
@@ -212,6 +219,57 @@ class GripperPlant(ServoPlant):
                 self._overlapping = {pair for pair in self._overlapping if pair[0] != part.body}
                 log.info("sim.gripper_grasp", part=part.name, fingers=sorted(self._grip_at))
                 return
+
+    def _square_in_pads(self, name: str, body: int, axes: Iterable[str]) -> None:
+        """Turn a part the pads just closed on so its axis (every part's z) lies square to
+        their closing lines, about its axis point level with where they touch it.
+
+        Flat pads squeezing a cylinder's side (the pin, a gear's rim, the shaft's body) press
+        it flat against each of them, as on the real hand; fixing the part where the pads
+        first touched it froze the lean the first pad had pushed it into (a pin in its
+        holder's bore: over a degree, carried all the way to the cross-hole). Two facing pads
+        square it across their line only; three spread round it stand it along the tool
+        axis. A part another holder fixes (clamped, seated), or one further off square than
+        `square_max_tilt_deg`, is held as it lies.
+        """
+        w, s = self._world, self._settings
+        if self._attachments.of_part(name):
+            return
+        c = w.client
+        pads = [self._pads[axis] for axis in axes]
+        # A pad link's x points radially outward, away from the part it closes on.
+        closing = np.array([w.link_matrix(w.robot, link)[:3, 0] for link in pads])
+        # Two unit vectors d deg from one line have singular values ~ sqrt(2) cos, sin(d/2).
+        _, singular, rows = np.linalg.svd(closing)
+        distinct = math.sqrt(2.0) * math.sin(math.radians(s.same_line_deg) / 2)
+        span = rows[: int(np.sum(singular > distinct))]
+        part = w.part_matrix(name)
+        axis = part[:3, 2]
+        square = axis - span.T @ (span @ axis)
+        length = float(np.linalg.norm(square))
+        if length < 1e-9:
+            return  # the axis points along a closing line: nothing to square it to
+        square /= length
+        tilt = math.degrees(math.acos(min(1.0, float(axis @ square))))
+        if tilt > s.square_max_tilt_deg:
+            return
+        touches = [
+            np.asarray(contact[6]) / MM
+            for link in pads
+            for contact in p.getContactPoints(
+                bodyA=w.robot, bodyB=body, linkIndexA=link, physicsClientId=c
+            )
+        ]
+        origin = part[:3, 3]
+        pivot = origin + axis * float((np.mean(touches, axis=0) - origin) @ axis)
+        turn = ag.rotation_onto(axis, square)
+        moved = pivot + turn @ (origin - pivot)
+        w.set_body_pose(
+            body,
+            (float(moved[0]), float(moved[1]), float(moved[2])),
+            quat_from_matrix(turn @ part[:3, :3]),
+        )
+        log.info("sim.gripper_squared", part=name, tilt_deg=round(tilt, 3))
 
     def _finger_links(self, body: int, axes: Iterable[str]) -> set[tuple[int, int]]:
         names = [f"{kind}_{axis}" for axis in axes for kind in ("finger", "pad")]

@@ -69,6 +69,19 @@ class GripperPlantSettings(_Model):
     )
     rotation_torque_nm: float = Field(20.0, gt=0, description="axis D torque")
     hold_max_force_n: float = Field(500.0, gt=0, description="strength of the grasp constraint")
+    square_max_tilt_deg: float = Field(
+        5.0,
+        ge=0,
+        description="flat pads closing on a part's side square its axis to their closing "
+        "lines when it is at most this far off square (more, and they hold it as it lies)",
+    )
+    same_line_deg: float = Field(
+        5.0,
+        gt=0,
+        lt=90,
+        description="closing lines this close to parallel count as one when squaring (axis "
+        "D's servo leaves facing fingers a fraction of a degree off one line)",
+    )
     limp_friction_n: float = Field(0.2, ge=0, description="drag on an axis with its motor off")
     limit_tolerance: float = Field(
         0.004,

@@ -8,6 +8,7 @@ import asyncio
 from collections.abc import AsyncIterator
 
 import numpy as np
+import pybullet as p
 import pytest
 from test_grasp import _arm_to, _down, _step_until, grasp_shaft
 
@@ -168,8 +169,15 @@ async def test_dead_pads_read_no_contact_for_one_grasp(plain_engine: SimEngine) 
         e.gripper.command(axis, e.gripper.position(axis), False)
     await e.run_for(0.1)
     assert e.gripper.tactile_fault.fired == 1 and not e.gripper.tactile_fault.dead
+    # The dropped shaft rolls a little: grasped again once it lies still.
+    assert await _step_until(e, lambda: _at_rest(e, "shaft"), 3.0)
     await grasp_shaft(e)
     assert await _step_until(e, lambda: _tactile(e) == [0, 0, 0], 12.0)
+
+
+def _at_rest(e: SimEngine, part: str) -> bool:
+    velocity, spin = p.getBaseVelocity(e.world.parts[part].body, physicsClientId=e.world.client)
+    return bool(np.linalg.norm(velocity) < 1e-3 and np.linalg.norm(spin) < 1e-2)
 
 
 def test_a_tactile_fault_counts_grasps_from_power_on_to_off() -> None:
