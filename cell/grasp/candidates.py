@@ -61,10 +61,13 @@ def _vertical_frames(
         tips = [lowest + dz for dz in s.fingertip_offsets_mm]
     else:
         # Up the section from its bottom (those below the support are shown rejected),
-        # plus the deepest fingertip the support allows.
+        # plus the deepest fingertip the support allows and the deepest above each band.
         count = math.floor((section.end - section.start) / s.upright_height_step_mm) + 1
+        above_bands = {b.end + s.feature_clearance_mm for b in solid.bands if b.end > lowest}
         tips = sorted(
-            {section.start + k * s.upright_height_step_mm for k in range(count)} | {lowest}
+            {section.start + k * s.upright_height_step_mm for k in range(count)}
+            | {lowest}
+            | above_bands
         )
         tips = [t for t in tips if t <= section.end - s.min_contact_length_mm]
     heights = [t + g.fingertip_beyond_centre_mm for t in tips]

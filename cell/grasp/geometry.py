@@ -237,8 +237,12 @@ def _box(part: Part, located: LocatedPart) -> PlacedPart:
     return PlacedPart(solid, com, math.sqrt(length**2 + width**2 + height**2) / 2.0)
 
 
-def place(part: Part, located: LocatedPart) -> PlacedPart:
-    """The located part's solid from its model, or a GeometryError saying what is wrong."""
+def place(part: Part, located: LocatedPart, pin_stand_out_mm: float | None = None) -> PlacedPart:
+    """The located part's solid from its model, or a GeometryError saying what is wrong.
+
+    `pin_stand_out_mm`: how much of each end of a pin stands out of what it goes into; the
+    rest of it, below its top's stretch, is a band the pads must not cover.
+    """
     if part.shape is not located.shape:
         raise GeometryError(
             f"located {located.part!r} as a {located.shape.value}, but the model of "
@@ -263,7 +267,14 @@ def place(part: Part, located: LocatedPart) -> PlacedPart:
             )
         radius = _dim(part, "diameter") / 2.0
         top = located.top_z_mm
-        return _vertical(located, (Section(top - length, top, radius),), ())
+        inserted = (
+            ()
+            if pin_stand_out_mm is None
+            else (
+                Band(top - length, top - pin_stand_out_mm, "the length that goes into the shaft"),
+            )
+        )
+        return _vertical(located, (Section(top - length, top, radius),), inserted)
     if part.shape is Shape.CYLINDER:
         if located.orientation is Orientation.LYING:
             return _lying_shaft(part, located)

@@ -197,7 +197,7 @@ def plan_candidates(
 ) -> tuple[FingerConfig, tuple[GraspCandidate, ...]]:
     """Every candidate for the part, classified and ranked (best first, invalid last)."""
     s = settings or GraspSettings()
-    placed = place(part, located)
+    placed = place(part, located, s.pin_stand_out_mm)
     part_problems = measurement_problems(part, located, placed, s)
     if config is None:
         config = choose_config(part.shape, *part_extent(placed), s)

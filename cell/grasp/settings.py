@@ -193,6 +193,14 @@ class GraspSettings(_Section):
         description="Upright parts (standing shaft, pin): spacing of candidate fingertip "
         "heights up the grasped section.",
     )
+    pin_stand_out_mm: float = Field(
+        default=7.0,
+        gt=0,
+        description="How far each end of the inserted pin stands out of the shaft (the 30 mm "
+        "pin centred in the 16 mm shaft: 7 mm): the pads keep to that stretch of the pin's "
+        "top, feature_clearance_mm clear of the rest, so the fingertips stay off the shaft at "
+        "the end of the push.",
+    )
     pin_holder_depth_mm: float = Field(
         default=20.0,
         gt=0,

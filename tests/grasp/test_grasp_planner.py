@@ -139,6 +139,20 @@ def test_pin_grasp_clears_the_holder(parts: Mapping[str, Part]) -> None:
     assert "supporting surface" in reasons(plan.candidates)
 
 
+def test_pin_grasp_leaves_the_length_that_goes_into_the_shaft_free(
+    parts: Mapping[str, Part],
+) -> None:
+    s = GraspSettings()
+    located = pin_in_holder()
+    plan = plan_grasp(located, parts["pin"], s)
+    bottom, _ = s.gripper.pad_span_z(plan.centre_mm[2])
+    # Pushed through until centred, the pin stands out pin_stand_out_mm each side: fingertips
+    # any lower than that (less the feature clearance) would meet the shaft.
+    assert bottom >= located.top_z_mm - s.pin_stand_out_mm + s.feature_clearance_mm - 1e-6
+    assert bottom <= located.top_z_mm - s.min_contact_length_mm
+    assert "the length that goes into the shaft" in reasons(plan.candidates)
+
+
 def test_measured_size_far_from_the_model_is_invalid(parts: Mapping[str, Part]) -> None:
     wrong = LocatedPart(
         "small_gear", Shape.DISK, 450.0, 0.0, 15.0, 0.0, MeasuredSize(62.0), Orientation.STEP_UP
