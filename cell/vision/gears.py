@@ -2,11 +2,12 @@
 
 Original cell: grey, equalise, median filter, Canny, Hough circles, radius band per gear.
 FlexCell keeps that for candidates, then fits the rim in the robot frame: every rim edge
-point is back-projected onto the plane of the rim it belongs to (the top rim on the side
-away from the camera's nadir, the bottom rim on the side toward it, where the side wall
-shows), so the perspective shift of a thick disc off the optical axis does not bias the
-centre. The small gear's raised hub shows as a concentric circle: a grey-level step across
-the hub radius says "step side up".
+point is back-projected onto the top rim's plane on the side away from the camera's nadir,
+and anywhere down the side wall on the side toward it, where the wall shows, so the
+perspective shift of a thick disc off the optical axis does not bias the centre; the fit
+starts from the circle most points agree on, so an edge touching the rim from outside (the
+table's painted outlines, a neighbour) does not drag it. The small gear's raised hub shows
+as a concentric circle: a grey-level step across the hub radius says "step side up".
 """
 
 from __future__ import annotations
@@ -147,38 +148,114 @@ def _rim_points(
     return pts[order[last]], float(np.unique(bins).size / n_bins)
 
 
+def _circumcircles(a: F64, b: F64, c: F64) -> tuple[F64, F64]:
+    """Centres (M, 2) and radii (M,) of the circles through point triplets (M, 2) each;
+    collinear triplets get an infinite radius."""
+    ab, ac = b - a, c - a
+    d = 2.0 * (ab[:, 0] * ac[:, 1] - ab[:, 1] * ac[:, 0])
+    sq_b, sq_c = (ab * ab).sum(axis=1), (ac * ac).sum(axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ux = (ac[:, 1] * sq_b - ab[:, 1] * sq_c) / d
+        uy = (ab[:, 0] * sq_c - ac[:, 0] * sq_b) / d
+    radius = np.where(np.abs(d) > 1e-9, np.hypot(ux, uy), np.inf)
+    return np.column_stack([ux, uy]) + a, np.asarray(radius, dtype=np.float64)
+
+
+def _rim_targets(
+    top: F64, bottom: F64, centres: F64, radii: F64
+) -> tuple[F64, F64, npt.NDArray[np.bool_]]:
+    """For circles (M, 2), (M,) and rim edge points (N, 2) back-projected onto the rim's
+    top and bottom planes: where each point meets the gear's outline (M, N, 2), how far
+    from the circle that is (M, N) and whether it lies on the wall (M, N).
+
+    On the side away from the camera's nadir the outline is the top rim. On the side facing
+    it the side wall shows between the top and the bottom rim, a band a few pixels wide
+    that the median filter blurs, so the edge found there lies anywhere on the wall: a
+    point is on the outline if the stretch of its ray down the wall, from the top plane to
+    the bottom plane, meets the circle; otherwise its nearer end is the target."""
+    ox = top[None, :, 0] - centres[:, 0:1]
+    oy = top[None, :, 1] - centres[:, 1:2]
+    sx, sy = bottom[:, 0] - top[:, 0], bottom[:, 1] - top[:, 1]
+    r = radii[:, None]
+    e_top = np.hypot(ox, oy) - r
+    e_bottom = np.hypot(ox + sx, oy + sy) - r
+    with np.errstate(divide="ignore", invalid="ignore"):
+        down_wall = np.clip(e_top / (e_top - e_bottom), 0.0, 1.0)
+    faces_camera = ox * sx + oy * sy < 0
+    down_wall = np.where(faces_camera & np.isfinite(down_wall), down_wall, 0.0)
+    tx, ty = ox + down_wall * sx, oy + down_wall * sy
+    residuals = np.abs(np.hypot(tx, ty) - r)
+    targets = np.stack([tx, ty], axis=2) + centres[:, None]
+    return targets, residuals, (down_wall > 0) & (down_wall < 1)
+
+
+def _consensus_circle(
+    top: F64, bottom: F64, radius_mm: float, settings: GearSettings
+) -> tuple[float, float, float]:
+    """The circle of about the model's radius that most rim points lie on.
+
+    Circles through random triplets of points (fixed seed: one frame, one answer), in each
+    plane, are scored by the points within `rim_outlier_mm` of them. A least-squares
+    start would be dragged outward by any edge just outside the rim that the outermost-edge
+    rule took instead of it (a painted outline touching the gear, a neighbour), and the
+    outlier cut that follows cannot undo a bias that large."""
+    n = top.shape[0]
+    rng = np.random.default_rng(0)
+    idx = rng.integers(0, n, size=(settings.rim_consensus_samples, 3))
+    centres, radii = [], []
+    for pts in (top, bottom):
+        plane_centres, plane_radii = _circumcircles(pts[idx[:, 0]], pts[idx[:, 1]], pts[idx[:, 2]])
+        centres.append(plane_centres)
+        radii.append(plane_radii)
+    centre, radius = np.concatenate(centres), np.concatenate(radii)
+    plausible = np.abs(radius - radius_mm) <= settings.radius_tolerance_mm
+    if not plausible.any():
+        x, y, r, _ = fit_circle(top)
+        return x, y, r
+    centre, radius = centre[plausible], radius[plausible]
+    _, res, _ = _rim_targets(top, bottom, centre, radius)
+    # MSAC: an inlier costs its squared residual, an outlier the cut's, so of the circles
+    # most points agree on the one they agree with best wins.
+    cost = np.minimum(res, settings.rim_outlier_mm) ** 2
+    best = int(np.argmin(cost.sum(axis=1)))
+    return float(centre[best, 0]), float(centre[best, 1]), float(radius[best])
+
+
 def _metric_fit(
     rim_px: F64,
     intrinsics: Intrinsics,
     base_from_camera: F64,
     hyp: _Hypothesis,
-    outlier_mm: float,
+    settings: GearSettings,
 ) -> tuple[float, float, float, float]:
     """Centre x, y, radius (mm) and RMS residual of the rim in the base frame.
 
-    Each edge point is either on the top rim or, on the side facing the camera's nadir where
-    the side wall shows, possibly on the bottom rim: it is back-projected onto both planes
-    and assigned to the one that fits the current circle better. Points off the circle by
-    more than `outlier_mm` and three robust sigmas (the edges of what touches the rim: the
-    fixture's jaws round a gear on the shaft, a neighbour) are then left out."""
+    Every edge point is back-projected onto the rim's top and bottom planes and fitted
+    where it meets the gear's outline (`_rim_targets`), so the perspective shift of a thick
+    disc off the optical axis does not bias the centre. Starting from the circle most
+    points agree on, points off it by more than `rim_outlier_mm` and three robust sigmas
+    (the edges of what touches the rim: the fixture's jaws round a gear on the shaft, a
+    neighbour, the table's painted outlines) are left out."""
     top = pixels_to_plane(intrinsics, base_from_camera, rim_px, hyp.top_z)[:, :2]
     bottom = pixels_to_plane(intrinsics, base_from_camera, rim_px, hyp.bottom_z)[:, :2]
-    x, y, r, rms = fit_circle(top)
+    x, y, r = _consensus_circle(top, bottom, hyp.model.radius, settings)
     keep = np.ones(top.shape[0], dtype=bool)
-    for i in range(6):
-        c = np.array([x, y])
-        r_top = np.abs(np.linalg.norm(top - c, axis=1) - r)
-        r_bot = np.abs(np.linalg.norm(bottom - c, axis=1) - r)
-        if i >= 3:
-            res = np.minimum(r_top, r_bot)
-            sigma = 1.4826 * float(np.median(res))
-            inliers = res < max(outlier_mm, 3 * sigma)
-            if np.count_nonzero(inliers) < max(8, res.size // 2):
-                break
+    for _ in range(settings.rim_fit_iterations):
+        targets, res, on_wall = _rim_targets(top, bottom, np.array([[x, y]]), np.array([r]))
+        sigma = 1.4826 * float(np.median(res[0]))
+        inliers = res[0] < max(settings.rim_outlier_mm, 3 * sigma)
+        if np.count_nonzero(inliers) >= max(8, res.shape[1] // 2):
             keep = inliers
-        pts = np.where((r_bot < r_top)[:, None], bottom, top)[keep]
-        x, y, r, rms = fit_circle(pts)
-    return x, y, r, rms
+        # A point whose wall stretch the circle already crosses is satisfied: left in, it
+        # would hold the circle where it is while the rest pull it into place.
+        active = keep & ~on_wall[0]
+        fitted = fit_circle(targets[0][active if np.count_nonzero(active) >= 8 else keep])
+        moved = max(abs(fitted[0] - x), abs(fitted[1] - y), abs(fitted[2] - r))
+        x, y, r = fitted[:3]
+        if moved < 1e-4:
+            break
+    _, res, _ = _rim_targets(top, bottom, np.array([[x, y]]), np.array([r]))
+    return x, y, r, float(np.sqrt(np.mean(res[0][keep] ** 2)))
 
 
 def step_contrast(
@@ -350,7 +427,7 @@ class GearDetector:
         hyps = [h for h in _hypotheses(self.models, self.table_z) if h.kind == kind]
         known = [h for h in hyps if h.orientation == self.orientation]
         hyp = (known or hyps)[0]
-        x, y, r, rms = _metric_fit(rim, intrinsics, base_from_camera, hyp, s.rim_outlier_mm)
+        x, y, r, rms = _metric_fit(rim, intrinsics, base_from_camera, hyp, s)
         contrast = 0.0
         if kind == "small_gear" and not known:
             m = hyp.model
@@ -363,7 +440,7 @@ class GearDetector:
             )
             if contrast < s.step_min_contrast:
                 hyp = hyps[1]
-                x, y, r, rms = _metric_fit(rim, intrinsics, base_from_camera, hyp, s.rim_outlier_mm)
+                x, y, r, rms = _metric_fit(rim, intrinsics, base_from_camera, hyp, s)
         if abs(r - hyp.model.radius) > s.radius_tolerance_mm:
             return None
         c_uv = project(intrinsics, base_from_camera, [[x, y, hyp.top_z]])[0]

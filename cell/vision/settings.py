@@ -91,6 +91,20 @@ class GearSettings(_Strict):
         description="Rim fit: edge points farther than this (and three robust sigmas) from "
         "the fitted circle are left out and the circle refitted (a jaw's edge at the rim).",
     )
+    rim_consensus_samples: int = Field(
+        default=50,
+        ge=1,
+        description="Rim fit: circles through this many random triplets of rim points (per "
+        "plane) are tried as the start, and the one most points lie on is kept, so an edge "
+        "just outside the rim (a painted outline, a neighbour) cannot drag the fit outward.",
+    )
+    rim_fit_iterations: int = Field(
+        default=10,
+        ge=1,
+        description="Rim fit: at most this many rounds of matching each edge point to the "
+        "outline (top rim, or anywhere on the side wall facing the camera) and refitting the "
+        "circle; it stops when the circle moves less than 0.1 um.",
+    )
     min_edge_coverage: float = Field(
         default=0.5, gt=0, le=1, description="Fraction of the rim with edge points to accept."
     )

@@ -114,7 +114,9 @@ def test_pin_hole_edge_on_is_not_guessed(
     assert report.items == ()
 
 
-@pytest.mark.parametrize("offset", [(0.0, 0.0), (1.2, -0.9), (3.0, 1.0)])
+# Offsets clear of the 1.5 mm tolerance by more than the fit's error (a few hundredths of
+# a mm here): on the boundary itself pass or fail is a coin toss.
+@pytest.mark.parametrize("offset", [(0.0, 0.0), (1.1, -0.8), (3.0, 1.0)])
 def test_gear_on_shaft_offset(
     client: int, camera: SimCamera, models: PartModels, offset: tuple[float, float]
 ) -> None:
