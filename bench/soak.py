@@ -3,6 +3,7 @@
     .venv/bin/python bench/soak.py [--runs 20] [--first-seed 1] [--clients 20] [--json]
     .venv/bin/python bench/soak.py --runs 3 --first-seed 2 --stop-after 1   # the CI shape
     .venv/bin/python bench/soak.py --runs 20 --jsonl runs.jsonl   # each run saved as it ends
+    .venv/bin/python bench/soak.py --runs 6 --stop-after 2 --tracemalloc 10   # what grows
 
 A shift's shape: ONE service (store, supervisor, device drivers, vision, API on uvicorn) in
 this process for the whole soak, as `flexcell serve` runs, and per run a fresh emulated cell
@@ -22,6 +23,14 @@ completes (state Complete and the sim's ground truth confirms the assembly); RSS
 most `--rss-growth` from the 2nd run to the last (the first run loads models and warms the
 pools); tasks, sockets and fds after every run are no more than after the first; threads
 grow only inside bounded pools (never past their size). Prints a table and a JSON summary.
+
+`--tracemalloc N` (a diagnostic; it slows the service down) traces Python allocations with N
+frames and, with every measurement, takes a snapshot and counts the live objects by type;
+at the end it prints, on stderr, the allocation sites and object types that grew most from
+the 2nd run to the last, and the traced Python heap after each run. A heap that stays flat
+while RSS grows points at native memory (malloc arenas, numpy/OpenCV buffers) instead.
+`--malloc-trim` also reports after each run the RSS once glibc's malloc_trim(0) has returned
+the free heap pages to the system (the figure the table prints stays the untrimmed one).
 """
 
 from __future__ import annotations
@@ -29,6 +38,8 @@ from __future__ import annotations
 import argparse
 import asyncio
 import contextlib
+import ctypes
+import ctypes.util
 import gc
 import json
 import multiprocessing
@@ -41,6 +52,7 @@ import sys
 import tempfile
 import threading
 import time
+import tracemalloc
 from collections import Counter
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -94,6 +106,10 @@ class SoakSettings:
     """Time allowed for the pollers' connections to close before measuring."""
     jsonl: Path | None = None
     """Append each run's record to this file as soon as the run ends."""
+    tracemalloc_frames: int | None = None
+    """Trace Python allocations with this many frames and report what grew (None: off)."""
+    malloc_trim: bool = False
+    """Also measure RSS after glibc's malloc_trim(0), to tell freed-but-kept heap apart."""
 
 
 @dataclass(frozen=True)
@@ -125,6 +141,71 @@ class Resources:
 def _pool_of(name: str) -> str:
     found = POOL_THREAD.match(name)
     return found.group(1) if found else name
+
+
+TOP_SITES = 25
+"""How many growing allocation sites and object types the diagnostic prints."""
+
+
+class Diagnostics:
+    """Opt-in: what the Python heap holds after each run, and RSS after malloc_trim.
+
+    Only the 2nd run's and the latest snapshot are kept (a snapshot holds every trace)."""
+
+    def __init__(self, soak: SoakSettings) -> None:
+        self.frames = soak.tracemalloc_frames
+        self.runs = 0
+        self.snapshots: dict[str, tracemalloc.Snapshot] = {}
+        self.types: dict[str, Counter[str]] = {}
+        self.heap_mb: list[float] = []
+        self.trimmed_mb: list[float] = []
+        self._trim: Any = None
+        if soak.malloc_trim:
+            name = ctypes.util.find_library("c")
+            libc = ctypes.CDLL(name) if name else None
+            if libc is None or not hasattr(libc, "malloc_trim"):
+                raise RuntimeError("--malloc-trim needs glibc (malloc_trim not found)")
+            self._trim = libc.malloc_trim
+        if self.frames is not None:
+            tracemalloc.start(self.frames)
+
+    def after_run(self) -> None:
+        """Called right after Resources.measure (so after its gc.collect)."""
+        self.runs += 1
+        if self.frames is not None:
+            slot = "base" if self.runs == 2 else "last"
+            self.snapshots.pop(slot, None)
+            self.heap_mb.append(round(tracemalloc.get_traced_memory()[0] / 2**20, 2))
+            self.snapshots[slot] = tracemalloc.take_snapshot().filter_traces(
+                [tracemalloc.Filter(False, tracemalloc.__file__)]
+            )
+            self.types[slot] = Counter(type(o).__qualname__ for o in gc.get_objects())
+        if self._trim is not None:
+            self._trim(0)
+            self.trimmed_mb.append(round(psutil.Process().memory_info().rss / 2**20, 1))
+
+    def report(self, console: Console) -> None:
+        if self.trimmed_mb:
+            console.print(f"RSS after malloc_trim(0), MB per run: {self.trimmed_mb}")
+        if self.heap_mb:
+            console.print(f"traced Python heap, MB per run: {self.heap_mb}")
+        if "base" not in self.snapshots or "last" not in self.snapshots:
+            return
+        key = "traceback" if (self.frames or 1) > 1 else "lineno"
+        console.print(f"top growing allocation sites, run 2 -> run {self.runs}:")
+        for stat in self.snapshots["last"].compare_to(self.snapshots["base"], key)[:TOP_SITES]:
+            console.print(
+                f"  {stat.size_diff / 1024:+9.1f} KiB {stat.count_diff:+7d} blocks  "
+                # Most recent frame first: where the memory was allocated, then its callers.
+                + " <- ".join(str(f) for f in reversed(stat.traceback[-6:])),
+                soft_wrap=True,
+            )
+        grown = self.types["last"].copy()
+        grown.subtract(self.types["base"])
+        console.print("object types that grew most (count):")
+        for name, count in grown.most_common(TOP_SITES):
+            if count > 0:
+                console.print(f"  {count:+8d} {name}")
 
 
 @dataclass
@@ -268,6 +349,7 @@ class Soak:
         self.ports = dict(zip(DEVICE_PORTS, free_ports(len(DEVICE_PORTS)), strict=True))
         self.latencies: list[float] = []
         self.url: str | None = None
+        self.diagnostics = Diagnostics(soak)
 
     def service_settings(self) -> Settings:
         devices = self.settings.devices.model_copy(
@@ -342,6 +424,7 @@ class Soak:
         # Measured with the cell still up: the drivers' connections are part of the steady
         # state, not a reconnect in flight.
         resources = Resources.measure()
+        self.diagnostics.after_run()
         self.latencies.extend(latencies)
         return RunResult(
             seed=seed,
@@ -573,6 +656,7 @@ async def soak_service(
     settings = load_settings(data_dir=data_dir, log_level="warning")
     runner = Soak(soak, settings, console)
     results = await runner.run_all()
+    runner.diagnostics.report(console)
     return results, verdict(results, soak, runner.latencies, pool_sizes(settings))
 
 
@@ -600,6 +684,16 @@ def main() -> None:
     parser.add_argument("--rss-growth", type=float, default=defaults.rss_growth)
     parser.add_argument("--jsonl", type=Path, default=None, help="append each run's record here")
     parser.add_argument("--json", action="store_true", help="only the JSON summary on stdout")
+    parser.add_argument(
+        "--tracemalloc",
+        type=int,
+        metavar="FRAMES",
+        default=None,
+        help="trace Python allocations (FRAMES deep); print what grew from the 2nd run on",
+    )
+    parser.add_argument(
+        "--malloc-trim", action="store_true", help="also report RSS after malloc_trim(0)"
+    )
     args = parser.parse_args()
     if args.runs < 1:
         parser.error("--runs must be at least 1")
@@ -613,7 +707,11 @@ def main() -> None:
         stop_after=args.stop_after,
         rss_growth=args.rss_growth,
         jsonl=args.jsonl,
+        tracemalloc_frames=args.tracemalloc,
+        malloc_trim=args.malloc_trim,
     )
+    if args.tracemalloc is not None and args.tracemalloc < 1:
+        parser.error("--tracemalloc needs at least 1 frame")
     configure_logging("warning", "console")
     console = Console(stderr=True)
     console.print(HEADER, soft_wrap=True)

@@ -48,7 +48,11 @@ async def build_service(
 ) -> Service:
     """Open the store, restore interrupted jobs and build the app (not yet serving)."""
     settings.data_dir.mkdir(parents=True, exist_ok=True)
-    store = await Store.open(settings.resolved_database_url())
+    store = await Store.open(
+        settings.resolved_database_url(),
+        max_views=settings.api.cached_views,
+        max_view_bytes=round(settings.api.cached_view_mb * 2**20),
+    )
     bus = EventBus(store, settings.api.websocket_queue)
     manager = DeviceManager(
         devices,

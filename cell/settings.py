@@ -307,6 +307,18 @@ class ApiSettings(_Section):
     websocket_message_burst: int = Field(
         default=40, ge=1, description="Messages a websocket client may send at once."
     )
+    cached_views: int = Field(
+        default=256,
+        ge=1,
+        description="Job details and job-list pages kept as ready JSON (one per job or page, "
+        "least recently read out first); a view not kept is rebuilt from the store.",
+    )
+    cached_view_mb: float = Field(
+        default=16.0,
+        gt=0,
+        description="Bytes of ready JSON those views may hold in all, in MiB (an assembly's "
+        "detail is about 75 KiB).",
+    )
 
 
 def read_tokens_file(path: Path) -> list[ApiToken]:

@@ -13,24 +13,32 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import ParamSpec, TypeVar
 
 from cell.store.repository import Repository, make_engine
-from cell.store.views import JobViews
+from cell.store.views import DEFAULT_MAX_BYTES, DEFAULT_MAX_VIEWS, JobViews
 
 P = ParamSpec("P")
 T = TypeVar("T")
 
 
 class Store:
-    def __init__(self, repo: Repository, executor: ThreadPoolExecutor) -> None:
+    def __init__(
+        self,
+        repo: Repository,
+        executor: ThreadPoolExecutor,
+        max_views: int = DEFAULT_MAX_VIEWS,
+        max_view_bytes: int = DEFAULT_MAX_BYTES,
+    ) -> None:
         self.repo = repo
         self._executor = executor
-        self.views = JobViews(self)
+        self.views = JobViews(self, max_views, max_view_bytes)
 
     @classmethod
-    async def open(cls, url: str) -> Store:
+    async def open(
+        cls, url: str, max_views: int = DEFAULT_MAX_VIEWS, max_view_bytes: int = DEFAULT_MAX_BYTES
+    ) -> Store:
         executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="flexcell-store")
         loop = asyncio.get_running_loop()
         repo = await loop.run_in_executor(executor, lambda: Repository(make_engine(url)))
-        return cls(repo, executor)
+        return cls(repo, executor, max_views, max_view_bytes)
 
     async def run(self, fn: Callable[P, T], *args: P.args, **kwargs: P.kwargs) -> T:
         loop = asyncio.get_running_loop()

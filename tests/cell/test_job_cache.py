@@ -15,6 +15,7 @@ import httpx
 import pytest
 from cellkit import TOKENS, Cell
 
+from cell.api.routes.jobs import _build_detail
 from cell.serve import Listening
 from cell.store.repository import ALL_JOBS, Repository
 from cell.store.store import Store
@@ -78,32 +79,32 @@ async def test_a_view_is_built_once_per_revision_even_when_asked_at_once(store: 
     views = JobViews(store)
     builds: list[int] = []
 
-    def build(repo: Repository) -> str:
+    def build(repo: Repository) -> bytes:
         builds.append(repo.revision(job.id))
-        return repo.get_job(job.id).state
+        return repo.get_job(job.id).state.encode()
 
     first = await asyncio.gather(*(views.get("state", job.id, build) for _ in range(10)))
-    assert len(builds) == 1 and {v.value for v in first} == {"Idle"}
+    assert len(builds) == 1 and {v.body for v in first} == {b"Idle"}
     assert len({v.etag for v in first}) == 1
     again = await views.get("state", job.id, build)
     assert len(builds) == 1 and again.etag == first[0].etag
     await store.run(store.repo.update_job, job.id, state="Starting")
     changed = await views.get("state", job.id, build)
-    assert len(builds) == 2 and changed.value == "Starting" and changed.etag != first[0].etag
+    assert len(builds) == 2 and changed.body == b"Starting" and changed.etag != first[0].etag
 
 
 async def test_a_write_committed_during_a_build_is_not_hidden(store: Store) -> None:
     job = await store.run(store.repo.create_job, "p", {}, "x", "Idle")
     views = JobViews(store)
 
-    def build_racing_a_write(repo: Repository) -> str:
+    def build_racing_a_write(repo: Repository) -> bytes:
         state = repo.get_job(job.id).state
         if state == "Idle":
             repo.update_job(job.id, state="Starting")  # lands after the build read the job
-        return state
+        return state.encode()
 
-    assert (await views.get("state", job.id, build_racing_a_write)).value == "Idle"
-    assert (await views.get("state", job.id, build_racing_a_write)).value == "Starting"
+    assert (await views.get("state", job.id, build_racing_a_write)).body == b"Idle"
+    assert (await views.get("state", job.id, build_racing_a_write)).body == b"Starting"
 
 
 async def test_views_are_bounded_and_refuse_a_zero_bound(store: Store) -> None:
@@ -112,9 +113,63 @@ async def test_views_are_bounded_and_refuse_a_zero_bound(store: Store) -> None:
     jobs = [await store.run(store.repo.create_job, "p", {}, "x", "Idle") for _ in range(3)]
     views = JobViews(store, max_views=2)
     for job in jobs:
-        await views.get(job.id, job.id, lambda repo, j=job.id: repo.get_job(j).id)
+        await views.get(job.id, job.id, lambda repo, j=job.id: repo.get_job(j).id.encode())
     assert views.current(jobs[0].id, jobs[0].id) is None  # evicted, least recently used
     assert views.current(jobs[2].id, jobs[2].id) is not None
+
+
+async def _finished_job(store: Store, events: int, steps: int) -> str:
+    """A job at rest with `events` events and `steps` steps, as an assembly leaves one."""
+    repo = store.repo
+    job = await store.run(repo.create_job, "shaft_gear_pin", {"seed": 1}, "x", "Idle")
+    for i in range(steps):
+        step = await store.run(repo.start_step, job.id, i, "grasp", "fix_shaft", {"attempt": i})
+        await store.run(repo.finish_step, step.id, "done", {"pose": [1.5, 2.5, 3.5], "ok": True})
+    for i in range(events):
+        await store.run(repo.append_event, job.id, "detection", {"i": i, "confidence": 0.93})
+    await store.run(repo.update_job, job.id, state="Complete")
+    return job.id
+
+
+async def test_job_details_stay_within_the_byte_bound_over_many_jobs(tmp_path: Path) -> None:
+    """A shift of finished jobs, each detail read once: the views held stay within their
+    byte bound (the soak's per-run growth), and an evicted detail is rebuilt, unchanged."""
+    bound = 100_000
+    store = await Store.open(
+        f"sqlite:///{tmp_path / 'flexcell.db'}", max_views=256, max_view_bytes=bound
+    )
+    try:
+        jobs = [await _finished_job(store, events=60, steps=20) for _ in range(12)]
+        bodies: dict[str, bytes] = {}
+        for job_id in jobs:
+            view = await store.views.get(("detail", job_id), job_id, _build_detail(job_id))
+            bodies[job_id] = view.body
+            count, held = store.views.size
+            assert held <= bound, (count, held)
+        each = len(bodies[jobs[0]])
+        assert each > 10_000, "the job details are too small to test the bound"
+        count, held = store.views.size
+        # Full to within one detail: only what the bound needs is evicted.
+        assert count < len(jobs) and held + 2 * each > bound, (count, held, each)
+        assert store.views.current(("detail", jobs[-1]), jobs[-1]) is not None
+        assert store.views.current(("detail", jobs[0]), jobs[0]) is None  # least recent out
+        again = await store.views.get(("detail", jobs[0]), jobs[0], _build_detail(jobs[0]))
+        assert again.body == bodies[jobs[0]]
+        assert store.views.size[1] <= bound
+    finally:
+        await store.close()
+
+
+async def test_a_view_over_the_byte_bound_is_still_served(store: Store) -> None:
+    with pytest.raises(ValueError, match="max_bytes"):
+        JobViews(store, max_bytes=0)
+    job = await store.run(store.repo.create_job, "p", {}, "x", "Idle")
+    views = JobViews(store, max_bytes=10)
+    big = b"x" * 100
+    assert (await views.get("big", job.id, lambda repo: big)).body == big
+    assert views.size == (1, 100)
+    assert (await views.get("other", job.id, lambda repo: b"y" * 5)).body == b"y" * 5
+    assert views.size == (1, 5) and views.current("big", job.id) is None
 
 
 async def test_job_detail_etag_304_and_every_change_shows(

@@ -9,7 +9,6 @@ If-None-Match gets 304 Not Modified while nothing changed.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Header, Query, Response, status
@@ -34,14 +33,8 @@ _NOT_MODIFIED: dict[int | str, dict[str, Any]] = {
 MAX_INDEX = 2**62
 
 
-@dataclass(frozen=True)
-class DetailView:
-    model: JobDetail
-    body: bytes
-
-
-def _build_detail(job_id: str) -> Callable[[Repository], DetailView]:
-    def build(repo: Repository) -> DetailView:
+def _build_detail(job_id: str) -> Callable[[Repository], bytes]:
+    def build(repo: Repository) -> bytes:
         job = repo.get_job(job_id)
         steps = repo.list_steps(job_id)
         prompts = repo.list_prompts(job_id)
@@ -60,18 +53,19 @@ def _build_detail(job_id: str) -> Callable[[Repository], DetailView]:
             events=[EventOut.of(e) for e in events],
             event_count=count,
         )
-        return DetailView(detail, detail.model_dump_json().encode())
+        # Only the bytes are kept (cell.store.views): the models are some 8 times larger.
+        return detail.model_dump_json().encode()
 
     return build
 
 
-async def detail_view(svc: Services, job_id: str) -> View[DetailView]:
+async def detail_view(svc: Services, job_id: str) -> View:
     return await svc.store.views.get(("detail", job_id), job_id, _build_detail(job_id))
 
 
 async def job_detail(svc: Services, job_id: str) -> JobDetail:
-    """The job's detail as of now; shared with other readers, so not to be modified."""
-    return (await detail_view(svc, job_id)).value.model
+    """The job's detail as of now, parsed from its view (a model of the caller's own)."""
+    return JobDetail.model_validate_json((await detail_view(svc, job_id)).body)
 
 
 def _matches(if_none_match: str | None, etag: str) -> bool:
@@ -107,7 +101,7 @@ async def list_jobs(
         return _SUMMARIES.dump_json([JobSummary.of(j) for j in repo.list_jobs(limit, offset)])
 
     view = await svc.store.views.get(("list", limit, offset), ALL_JOBS, build)
-    return _respond(view.value, view.etag, if_none_match)
+    return _respond(view.body, view.etag, if_none_match)
 
 
 @router.get("/{job_id}", response_model=JobDetail, responses=_NOT_MODIFIED)
@@ -118,7 +112,7 @@ async def get_job(
     if_none_match: Annotated[str | None, Header()] = None,
 ) -> Response:
     view = await detail_view(svc, job_id)
-    return _respond(view.value.body, view.etag, if_none_match)
+    return _respond(view.body, view.etag, if_none_match)
 
 
 @router.get("/{job_id}/events", response_model=list[EventOut])
