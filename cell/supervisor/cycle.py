@@ -1137,7 +1137,8 @@ class OperationCycle:
             progress.placed = True
             await self.ctx.save()
             if not clear_first:
-                await self._open_fingers(op, pick)
+                if fix:
+                    await self._open_fingers(op, pick)
                 await self.move_step("retract", self._way_out(targets.retract), op)
             await self.rise(op)
         else:
@@ -1271,9 +1272,10 @@ class OperationCycle:
         await self._step("release", go, op, safe=False)
 
     async def _open_fingers(self, op: Operation, pick: Pick) -> None:
-        """Open to the approach's preshape before the way out: motors off leave the fingers
-        round the part, and a retract across it (sideways off a clamped shaft) would drag
-        them through it."""
+        """Open to the approach's preshape before leaving a part the fixture has clamped:
+        motors off leave the fingers round it, and the retract (back along the tool, sideways
+        off a standing shaft) would drag them across it. Elsewhere the way out runs along
+        the fingers (up off a gear, back off the pin) and they slide off."""
         gripper = self.ctx.devices.devices.gripper
         config, opening_mm = pick.preshape
 
