@@ -33,7 +33,7 @@ from cell.vision.gears import GearDetector
 from cell.vision.geometry import transform, wrap_deg
 from cell.vision.parts import PartModels, load_part_models
 from cell.vision.pinhole import PinHoleDetector, inspection_pose
-from cell.vision.settings import VisionSettings
+from cell.vision.settings import PinHoleSettings, VisionSettings
 from cell.vision.shaft import ShaftDetector
 from cell.vision.stereo import StandingLocator, stereo_views
 from plans.layout import load_layout
@@ -185,7 +185,9 @@ class Bench:
                 break
         shaft = self.models.shaft
         hole_z = FIXTURE_Z + shaft.length - shaft.cross_hole_from_top
-        view = inspection_pose(FIXTURE_XY, hole_z, view_az)
+        view = inspection_pose(
+            FIXTURE_XY, hole_z, view_az, roll_deg=PinHoleSettings().inspection_roll_deg
+        )
         k = camera.intrinsics
         looks = 2 if case == "pin_hole_2" else 1
         total_ms = 0.0

@@ -966,16 +966,22 @@ class OperationCycle:
         axis_xy = (float(motions.fixture_xy[0]), float(motions.fixture_xy[1]))
         toward_robot = -motions.outward(*axis_xy)
         base = math.degrees(math.atan2(toward_robot[1], toward_robot[0]))
-        return self._side_view(base, (90.0, -90.0, 60.0, -60.0, 120.0, -120.0, 0.0))
+        # Rolled about the line of sight: the detector places the shaft's axis in the image
+        # to a fraction of a pixel (cell/vision/pinhole.py).
+        roll = self.ctx.settings.vision.pin_hole.inspection_roll_deg
+        return self._side_view(base, (90.0, -90.0, 60.0, -60.0, 120.0, -120.0, 0.0), roll)
 
-    def _side_view(self, base_deg: float, offsets: tuple[float, ...]) -> tuple[Pose, float]:
+    def _side_view(
+        self, base_deg: float, offsets: tuple[float, ...], roll_deg: float = 0.0
+    ) -> tuple[Pose, float]:
         """The first reachable camera pose level with the cross-hole at azimuth
-        `base_deg` + offset (deg) around the shaft, looking at its axis."""
+        `base_deg` + offset (deg) around the shaft, looking at its axis (rolled `roll_deg`
+        about that line)."""
         motions = self.ctx.motions
         axis_xy = (float(motions.fixture_xy[0]), float(motions.fixture_xy[1]))
         distance = self.ctx.settings.supervisor.motion.inspection_distance_mm
         for offset in offsets:
-            camera = inspection_pose(axis_xy, self.hole_z(), base_deg + offset, distance)
+            camera = inspection_pose(axis_xy, self.hole_z(), base_deg + offset, distance, roll_deg)
             flange = motions.camera_flange(camera)
             if self._reachable(flange):
                 return flange, base_deg + offset

@@ -65,6 +65,10 @@ class PinHoleDetection:
     offset_from_axis_mm: float
     image_centre_px: tuple[float, float]
     confidence: float
+    axis_shift_mm: float | None = None
+    """Where the image shows the shaft's axis, across the line of sight from the planned
+    axis (mm, + along the image's u); the bearing is taken from the axis seen. None: its
+    edges were not seen, and the planned axis was used."""
 
     def turn_to(self, target_axis_deg: float) -> float:
         """Fixture rotation (deg, smallest) that brings the hole axis onto `target_axis_deg`."""

@@ -9,7 +9,7 @@ from __future__ import annotations
 from enum import StrEnum
 from pathlib import Path
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 REFERENCE_WIDTH_PX = 1600
 
@@ -177,6 +177,61 @@ class PinHoleSettings(_Strict):
         default=0.55, gt=0, lt=1, description="Hole pixels are darker than this x shaft grey."
     )
     min_hole_area_px: float = Field(default=6.0, gt=0, description="At 640 px width (scaled).")
+    silhouette_band_mm: tuple[float, float] = Field(
+        default=(3.5, 7.0),
+        description="Rows this far (from, to) above and below the hole's centre, clear of the "
+        "opening and of the shaft's top, give the shaft's edges: the axis the hole's bearing "
+        "is taken from is where the image shows it, not where the fixture should hold it (a "
+        "shaft 0.3 mm off the planned axis would read 2 deg off).",
+    )
+    silhouette_min_contrast: float = Field(
+        default=0.1,
+        gt=0,
+        lt=1,
+        description="An edge of the shaft is a grey step of at least this x the shaft's grey.",
+    )
+    silhouette_search_fraction: float = Field(
+        default=0.4,
+        gt=0,
+        lt=1,
+        description="Each edge is searched within this fraction of the shaft's half width "
+        "either side of where the planned axis puts it.",
+    )
+    silhouette_width_tolerance: float = Field(
+        default=0.2,
+        gt=0,
+        lt=1,
+        description="A row's edges this close (fraction) to the shaft's expected width count.",
+    )
+    silhouette_min_rows: float = Field(
+        default=0.5,
+        gt=0,
+        le=1,
+        description="Fraction of the band's rows that must show both edges; fewer: the "
+        "planned axis is used.",
+    )
+    max_axis_shift_mm: float = Field(
+        default=2.0,
+        gt=0,
+        description="The shaft seen farther than this from the planned axis is not trusted "
+        "(something else's edge): the planned axis is used.",
+    )
+    inspection_roll_deg: float = Field(
+        default=6.0,
+        ge=-20,
+        le=20,
+        description="The camera looks at the cross-hole rolled this much about its line of "
+        "sight: the shaft's edges then cross pixel columns, so the line through their "
+        "midpoints places the axis to a fraction of a pixel (square to the rows, every row "
+        "snaps to the same pixel: 0.5 px = 1.3 deg of bearing at 640 px).",
+    )
+
+    @field_validator("silhouette_band_mm")
+    @classmethod
+    def _band_order(cls, band: tuple[float, float]) -> tuple[float, float]:
+        if not 0 < band[0] < band[1]:
+            raise ValueError(f"silhouette_band_mm needs 0 < from < to, got {band}")
+        return band
 
 
 class StereoSettings(_Strict):
