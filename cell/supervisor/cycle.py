@@ -11,6 +11,7 @@ joint move never takes the controller's choice of configuration by surprise.
 
 from __future__ import annotations
 
+import asyncio
 import math
 from collections.abc import Awaitable, Callable, Sequence
 from dataclasses import dataclass
@@ -481,7 +482,8 @@ class OperationCycle:
         async def go() -> dict[str, Any]:
             result.clear()
             try:
-                plan = self.ctx.grasper.plan(located, others)
+                # 70-400 ms of numpy and IK: off the event loop, which serves the API.
+                plan = await asyncio.to_thread(self.ctx.grasper.plan, located, others)
             except NoGrasp as exc:
                 raise HoldRequired(
                     "no_grasp",
