@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import gc
 import signal
 import socket
 from collections.abc import AsyncIterator, Callable
@@ -86,6 +87,11 @@ async def build_cell_service(
         emulated=sim is not None,
         sim_time=None if sim is None else (lambda: sim.now),
     )
+    # What is alive now (imports, models, schemas, settings) stays for the service's life:
+    # frozen, the collector's full passes no longer walk it. Each walked it for 53-84 ms
+    # with the event loop stopped, the API's tail latency in the loaded benchmark.
+    gc.collect()
+    gc.freeze()
     return service, vision
 
 
