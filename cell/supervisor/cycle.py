@@ -526,14 +526,7 @@ class OperationCycle:
         reports contact, None otherwise."""
         gripper = self.ctx.devices.devices.gripper
         await self.move_step("pregrasp", poses.pregrasp, op, linear=False)
-
-        async def preshape() -> dict[str, Any]:
-            await self.ctx.devices.call("gripper", lambda: gripper.preshape(config, opening_mm))
-            await self.ctx.devices.refresh_gripper()
-            return {}
-
-        shape = {"config": int(config), "opening_mm": round(opening_mm, 2)}
-        await self._step("preshape", preshape, op, shape)
+        await self._preshape("preshape", op, config, opening_mm)
         await self.move_step("approach", poses.grasp, op)
 
         async def close() -> dict[str, Any]:
@@ -707,7 +700,12 @@ class OperationCycle:
             again = self._lying_grasp_poses(rest)
             wanted = (targets.above, targets.approach, targets.place, targets.retract)
             look = self._laid_view(part, rest)[1]
-            regrasp = (self._raised(targets.retract), look, self._over(again), again.grasp)
+            regrasp = (
+                self.ctx.motions.raised(targets.retract),
+                look,
+                self._over(again),
+                again.grasp,
+            )
             if all(self._reachable(p) for p in (*wanted, *regrasp)):
                 return heading
         raise HoldRequired(
@@ -782,13 +780,10 @@ class OperationCycle:
         # Straight up, level still: the transfer height is out of the arm's reach with the
         # tool level this close to axis 1; `pick_lying` turns the tool down up there.
         pose = self.ctx.devices.arm_pose or targets.retract
-        await self.move_step("lay_down_clear", self._raised(pose), op, fallback_joint_move=True)
+        await self.move_step(
+            "lay_down_clear", self.ctx.motions.raised(pose), op, fallback_joint_move=True
+        )
         return rest
-
-    def _raised(self, pose: Pose) -> Pose:
-        x, y, z = pose.position_mm
-        up = self.ctx.settings.supervisor.motion.lift_clearance_mm
-        return Pose((x, y, z + up), pose.quaternion)
 
     def _over(self, poses: GraspPoses) -> Pose:
         """The pregrasp raised to the transfer height: the hand turns tool down up there,
@@ -1284,8 +1279,13 @@ class OperationCycle:
         motors off leave the fingers round it, and the retract (back along the tool, sideways
         off a standing shaft) would drag them across it. Elsewhere the way out runs along
         the fingers (up off a gear, back off the pin) and they slide off."""
+        await self._preshape("open", op, *pick.preshape, safe=False)
+
+    async def _preshape(
+        self, name: str, op: Operation, config: FingerConfig, opening_mm: float, safe: bool = True
+    ) -> None:
+        """A step that sets the fingers' configuration and opening (`#PREGRSP`)."""
         gripper = self.ctx.devices.devices.gripper
-        config, opening_mm = pick.preshape
 
         async def go() -> dict[str, Any]:
             await self.ctx.devices.call("gripper", lambda: gripper.preshape(config, opening_mm))
@@ -1293,7 +1293,7 @@ class OperationCycle:
             return {}
 
         shape = {"config": int(config), "opening_mm": round(opening_mm, 2)}
-        await self._step("open", go, op, shape, safe=False)
+        await self._step(name, go, op, shape, safe=safe)
 
     def _update_stack(self, op: Operation, part: Part) -> None:
         stack = self.ctx.progress.stack

@@ -356,13 +356,16 @@ class Motions:
 
     def retract_options(self, place: Pose) -> list[Pose]:
         """Ways out after a release, best first: back along the tool, straight up, both short."""
-        up = self.s.lift_clearance_mm
-        x, y, z = place.position_mm
         return [
             self.backed_off(place),
-            Pose((x, y, z + up), place.quaternion),
+            self.raised(place),
             self.backed_off(place, self.s.approach_mm / 2),
         ]
+
+    def raised(self, pose: Pose) -> Pose:
+        """The pose `lift_clearance_mm` higher, same orientation (the configuration left open)."""
+        x, y, z = pose.position_mm
+        return Pose((x, y, z + self.s.lift_clearance_mm), pose.quaternion)
 
     # helpers
 

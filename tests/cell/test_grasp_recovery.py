@@ -13,9 +13,9 @@ from collections.abc import AsyncIterator
 from pathlib import Path
 
 import pytest
-from cellkit import Cell, plain_world, settings_for, state_is, wait_event
+from cellkit import Cell, plain_world, settings_for
 from fakes import FakeArm, FakeCamera, FakeFinder, FakeFixture, FakeGripper, World
-from test_supervisor_runs import start_job, submit
+from test_supervisor_runs import run_to_complete
 
 from cell.grasp.parts import load_parts
 from cell.service import build_service
@@ -72,14 +72,6 @@ async def slid_off(tmp_path: Path) -> AsyncIterator[tuple[Cell, SlidOffPad]]:
     cell, gripper = await cell_with(tmp_path, 138.5)
     yield cell, gripper
     await cell.service.close()
-
-
-async def run_to_complete(cell: Cell) -> str:
-    with cell.bus.subscribe() as sub:
-        job_id = await start_job(cell)
-        await submit(cell, job_id, sub)
-        await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
-    return job_id
 
 
 async def test_a_pad_left_short_of_the_part_closes_again_without_letting_go(

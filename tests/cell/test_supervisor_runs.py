@@ -27,6 +27,14 @@ async def submit(cell: Cell, job_id: str, sub) -> None:  # type: ignore[no-untyp
     await cell.supervisor.answer_prompt(job_id, prompt.data["prompt_id"], "done", *OP)
 
 
+async def run_to_complete(cell: Cell) -> str:
+    with cell.bus.subscribe() as sub:
+        job_id = await start_job(cell)
+        await submit(cell, job_id, sub)
+        await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
+    return job_id
+
+
 async def test_plain_job_runs_the_direct_sequence(cell: Cell) -> None:
     with cell.bus.subscribe() as sub:
         job_id = await start_job(cell)
@@ -388,10 +396,7 @@ async def test_a_failed_placement_check_holds_and_is_checked_again_after_the_cor
 
 
 async def test_a_part_picked_up_is_no_longer_kept_clear_of(cell: Cell) -> None:
-    with cell.bus.subscribe() as sub:
-        job_id = await start_job(cell)
-        await submit(cell, job_id, sub)
-        await wait_event(sub, state_is(job_id, "Complete"), within_s=60)
+    job_id = await run_to_complete(cell)
     steps = cell.service.services.store.repo.list_steps(job_id)
     clear_of = {s.operation: s.inputs["keep_clear_of"] for s in steps if s.name == "grasp_plan"}
     assert "small_gear" in clear_of["fix_shaft"]

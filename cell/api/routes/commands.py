@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter
+from fastapi import APIRouter, Response
 
 from cell.api.auth import Operator
 from cell.api.models import AnswerIn, CommandIn, JobDetail, PromptOut, RefusedOut
 from cell.api.routes.deps import Svc
-from cell.api.routes.jobs import job_detail
+from cell.api.routes.jobs import detail_response
 
 router = APIRouter(prefix="/jobs/{job_id}", tags=["commands"])
 
@@ -17,9 +17,9 @@ router = APIRouter(prefix="/jobs/{job_id}", tags=["commands"])
     response_model=JobDetail,
     responses={409: {"model": RefusedOut, "description": "Not allowed in the current state"}},
 )
-async def command_job(job_id: str, body: CommandIn, svc: Svc, who: Operator) -> JobDetail:
+async def command_job(job_id: str, body: CommandIn, svc: Svc, who: Operator) -> Response:
     await svc.supervisor.command(job_id, body.command, who.name, who.role)
-    return await job_detail(svc, job_id)
+    return await detail_response(svc, job_id)
 
 
 @router.post("/prompts/{prompt_id}/answer", response_model=PromptOut)

@@ -63,9 +63,12 @@ async def detail_view(svc: Services, job_id: str) -> View:
     return await svc.store.views.get(("detail", job_id), job_id, _build_detail(job_id))
 
 
-async def job_detail(svc: Services, job_id: str) -> JobDetail:
-    """The job's detail as of now, parsed from its view (a model of the caller's own)."""
-    return JobDetail.model_validate_json((await detail_view(svc, job_id)).body)
+async def detail_response(
+    svc: Services, job_id: str, status_code: int = status.HTTP_200_OK
+) -> Response:
+    """The job's detail as of now: its cached JSON, sent as it is (no model to re-encode)."""
+    body = (await detail_view(svc, job_id)).body
+    return Response(body, status_code=status_code, media_type="application/json")
 
 
 def _matches(if_none_match: str | None, etag: str) -> bool:
@@ -84,9 +87,9 @@ def _respond(body: bytes, etag: str, if_none_match: str | None) -> Response:
 
 
 @router.post("", response_model=JobDetail, status_code=status.HTTP_201_CREATED)
-async def create_job(body: JobCreate, svc: Svc, who: Operator) -> JobDetail:
+async def create_job(body: JobCreate, svc: Svc, who: Operator) -> Response:
     job = await svc.supervisor.create_job(body.plan, body.options, who.name, who.role, body.start)
-    return await job_detail(svc, job.id)
+    return await detail_response(svc, job.id, status.HTTP_201_CREATED)
 
 
 @router.get("", response_model=list[JobSummary], responses=_NOT_MODIFIED)

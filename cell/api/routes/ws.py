@@ -28,7 +28,7 @@ from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
 from cell.api.auth import Principal, Refusal, bearer, client_address, identify
 from cell.api.routes.cell import cell_snapshot
-from cell.api.routes.jobs import job_detail
+from cell.api.routes.jobs import detail_view
 from cell.api.services import Services
 from cell.jobs.states import CommandRefused, UnknownCommand
 from cell.settings import ApiSettings, Role
@@ -143,7 +143,7 @@ class _Connection:
         if job_id is None:
             latest = await store.run(store.repo.list_jobs, 1, 0)
             job_id = latest[0].id if latest else None
-        job = None if job_id is None else (await job_detail(self.svc, job_id)).model_dump()
+        job = None if job_id is None else json.loads((await detail_view(self.svc, job_id)).body)
         await self.send(
             {
                 "type": "snapshot",
