@@ -10,6 +10,7 @@ from fastapi import FastAPI
 
 from cell.api.app import create_app
 from cell.api.auth import TokenBook
+from cell.api.job_detail import JobDetailBuilder
 from cell.api.metrics import Metrics
 from cell.api.services import Services
 from cell.settings import ApiToken, Settings
@@ -78,6 +79,7 @@ async def build_service(
         sequencer=sequencer,
         tokens=tokens,
         metrics=Metrics(store),
+        details=JobDetailBuilder(settings.api.detail_parts_jobs),
         emulated=emulated,
         sim_time=sim_time,
     )

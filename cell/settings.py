@@ -319,6 +319,13 @@ class ApiSettings(_Section):
         description="Bytes of ready JSON those views may hold in all, in MiB (an assembly's "
         "detail is about 75 KiB).",
     )
+    detail_parts_jobs: int = Field(
+        default=16,
+        ge=1,
+        description="Jobs whose finished steps and recent events are kept as encoded JSON, so "
+        "a rebuild of their detail after a write reads only what is new (some 100 KiB a job; "
+        "only running jobs are rebuilt).",
+    )
 
 
 def read_tokens_file(path: Path) -> list[ApiToken]:

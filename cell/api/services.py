@@ -6,6 +6,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from cell.api.auth import TokenBook
+from cell.api.job_detail import JobDetailBuilder
 from cell.api.metrics import Metrics
 from cell.settings import Settings
 from cell.store.bus import EventBus
@@ -26,6 +27,7 @@ class Services:
     sequencer: SequencerFactory
     tokens: TokenBook
     metrics: Metrics
+    details: JobDetailBuilder
     emulated: bool = False
     sim_time: Callable[[], float] | None = None
     """The emulated cell's clock (s), shown with the cell state; None on a real cell."""

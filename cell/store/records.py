@@ -174,3 +174,16 @@ class PromptRecord:
             answered_by=row.answered_by,
             answered_at=row.answered_at,
         )
+
+
+@dataclass(frozen=True)
+class JobChanges:
+    """A job as of one transaction, with only its steps and events newer than asked."""
+
+    job: JobRecord
+    prompts: list[PromptRecord]
+    steps: list[StepRecord]
+    """Steps after the given id, in the order they started."""
+    events: list[EventRecord]
+    """Of the events after the given job_seq, the newest `limit`, oldest first."""
+    event_count: int

@@ -24,7 +24,14 @@ from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
 
 from cell.store.models import ActionRow, Base, EventRow, JobRow, PromptRow, StepRow
-from cell.store.records import ActionRecord, EventRecord, JobRecord, PromptRecord, StepRecord
+from cell.store.records import (
+    ActionRecord,
+    EventRecord,
+    JobChanges,
+    JobRecord,
+    PromptRecord,
+    StepRecord,
+)
 
 JOB_FIELDS = frozenset(
     {
@@ -253,6 +260,9 @@ class Repository:
             row = session.get(StepRow, step_id)
             if row is None:
                 raise NotFound(f"no step {step_id}")
+            # Readers keep a finished step's JSON for good (cell.api.job_detail).
+            if row.finished_at is not None:
+                raise ValueError(f"step {step_id} already finished ({row.status})")
             self._touch(session, row.job_id)
             row.status = status
             row.outputs = outputs
@@ -360,6 +370,39 @@ class Repository:
             if row is None:
                 raise NotFound(f"no prompt {prompt_id!r}")
             return PromptRecord.of(row)
+
+    def job_changes(
+        self, job_id: str, steps_after_id: int, events_after_job_seq: int, event_limit: int
+    ) -> JobChanges:
+        """What a reader holding the job's steps up to one id and its events up to one
+        job_seq needs to be up to date, read in one transaction."""
+        with self._tx() as session:
+            job = self._job_row(session, job_id)
+            first = max(events_after_job_seq, job.last_job_seq - event_limit)
+            events = session.scalars(
+                select(EventRow)
+                .where(EventRow.job_id == job_id, EventRow.job_seq > first)
+                .order_by(EventRow.seq)
+                .limit(event_limit)
+            )
+            steps = session.scalars(
+                select(StepRow)
+                .where(StepRow.job_id == job_id, StepRow.id > steps_after_id)
+                .order_by(StepRow.id)
+            )
+            prompts = session.scalars(
+                select(PromptRow).where(PromptRow.job_id == job_id).order_by(PromptRow.created_at)
+            )
+            count = session.scalar(
+                select(func.count()).select_from(EventRow).where(EventRow.job_id == job_id)
+            )
+            return JobChanges(
+                job=JobRecord.of(job),
+                prompts=[PromptRecord.of(r) for r in prompts],
+                steps=[StepRecord.of(r) for r in steps],
+                events=[EventRecord.of(r) for r in events],
+                event_count=int(count or 0),
+            )
 
     def list_prompts(self, job_id: str) -> list[PromptRecord]:
         with self._tx() as session:

@@ -15,7 +15,7 @@ import httpx
 import pytest
 from cellkit import TOKENS, Cell
 
-from cell.api.routes.jobs import _build_detail
+from cell.api.job_detail import JobDetailBuilder
 from cell.serve import Listening
 from cell.store.repository import ALL_JOBS, Repository
 from cell.store.store import Store
@@ -140,9 +140,10 @@ async def test_job_details_stay_within_the_byte_bound_over_many_jobs(tmp_path: P
     )
     try:
         jobs = [await _finished_job(store, events=60, steps=20) for _ in range(12)]
+        details = JobDetailBuilder()
         bodies: dict[str, bytes] = {}
         for job_id in jobs:
-            view = await store.views.get(("detail", job_id), job_id, _build_detail(job_id))
+            view = await store.views.get(("detail", job_id), job_id, details.builder(job_id))
             bodies[job_id] = view.body
             count, held = store.views.size
             assert held <= bound, (count, held)
@@ -153,7 +154,7 @@ async def test_job_details_stay_within_the_byte_bound_over_many_jobs(tmp_path: P
         assert count < len(jobs) and held + 2 * each > bound, (count, held, each)
         assert store.views.current(("detail", jobs[-1]), jobs[-1]) is not None
         assert store.views.current(("detail", jobs[0]), jobs[0]) is None  # least recent out
-        again = await store.views.get(("detail", jobs[0]), jobs[0], _build_detail(jobs[0]))
+        again = await store.views.get(("detail", jobs[0]), jobs[0], details.builder(jobs[0]))
         assert again.body == bodies[jobs[0]]
         assert store.views.size[1] <= bound
     finally:

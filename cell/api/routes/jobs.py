@@ -8,14 +8,13 @@ If-None-Match gets 304 Not Modified while nothing changed.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Header, Query, Response, status
 from pydantic import TypeAdapter
 
 from cell.api.auth import Operator, Viewer
-from cell.api.models import EventOut, JobCreate, JobDetail, JobSummary, PromptOut, StepOut
+from cell.api.models import EventOut, JobCreate, JobDetail, JobSummary
 from cell.api.routes.deps import Svc
 from cell.api.services import Services
 from cell.store.repository import ALL_JOBS, Repository
@@ -23,7 +22,6 @@ from cell.store.views import View
 
 router = APIRouter(prefix="/jobs", tags=["jobs"])
 
-EVENTS_IN_DETAIL = 200
 _SUMMARIES = TypeAdapter(list[JobSummary])
 _NOT_MODIFIED: dict[int | str, dict[str, Any]] = {
     304: {"description": "Not modified: the If-None-Match ETag is current."}
@@ -33,34 +31,8 @@ _NOT_MODIFIED: dict[int | str, dict[str, Any]] = {
 MAX_INDEX = 2**62
 
 
-def _build_detail(job_id: str) -> Callable[[Repository], bytes]:
-    def build(repo: Repository) -> bytes:
-        job = repo.get_job(job_id)
-        steps = repo.list_steps(job_id)
-        prompts = repo.list_prompts(job_id)
-        count = repo.count_events(job_id)
-        first = max(0, job.last_job_seq - EVENTS_IN_DETAIL)
-        events = repo.events_after_job_seq(job_id, first, EVENTS_IN_DETAIL)
-        summary = JobSummary.of(job)
-        detail = JobDetail(
-            **summary.model_dump(),
-            options=job.options,
-            sequence=job.sequence,
-            routes=job.routes,
-            progress=job.checkpoint,
-            steps=[StepOut.of(s) for s in steps],
-            prompts=[PromptOut.of(p) for p in prompts],
-            events=[EventOut.of(e) for e in events],
-            event_count=count,
-        )
-        # Only the bytes are kept (cell.store.views): the models are some 8 times larger.
-        return detail.model_dump_json().encode()
-
-    return build
-
-
 async def detail_view(svc: Services, job_id: str) -> View:
-    return await svc.store.views.get(("detail", job_id), job_id, _build_detail(job_id))
+    return await svc.store.views.get(("detail", job_id), job_id, svc.details.builder(job_id))
 
 
 async def detail_response(
