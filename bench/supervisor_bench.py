@@ -17,7 +17,11 @@ Two runs of the shaft-gear-pin job in the emulated cell (plain scenario), throug
    polls GET /jobs/{id} at 200 requests/s; REST p99 latency and websocket event latency
    (receive time minus the event's commit time, same host clock) p99. The load clients run
    in their own process, as real clients would, so their own work is not counted against
-   the service; the emulated cell runs in its child process as in `flexcell demo`.
+   the service; the emulated cell runs in its child process as in `flexcell demo`. The
+   poller's requests alternate between two clients, timed apart: a lean keep-alive
+   HTTP/1.1 client (`LeanGet`, as `wrk` is: the latency is the service's and the
+   loopback's) and httpx, whose own work per request (about 1.5 ms of CPU here) shows in
+   its figure too. The REST target is judged on the lean client's; both are printed.
 
 `--loaded-only` runs only the loaded part; `--window S` ends the loaded measurement after S
 wall seconds of load even if the job has not ended (it is aborted then): the latencies only
@@ -215,28 +219,96 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[index]
 
 
+class LeanGet:
+    """GET over keep-alive HTTP/1.1 connections with next to no work of its own: the
+    request is one write, the reply is read by its Content-Length. A connection is reused
+    once its reply is read; requests overlapping a slow one open another. A reused
+    connection the server closed while idle (uvicorn's keep-alive timeout) gets the request
+    again on another connection, as HTTP clients do; that time counts in its latency."""
+
+    def __init__(self, host: str, port: int, token: str) -> None:
+        self._host, self._port = host, port
+        self._headers = f"Host: {host}:{port}\r\nAuthorization: Bearer {token}\r\n\r\n"
+        self._idle: list[tuple[asyncio.StreamReader, asyncio.StreamWriter]] = []
+
+    async def get(self, path: str) -> bytes:
+        reused = bool(self._idle)
+        if reused:
+            reader, writer = self._idle.pop()
+        else:
+            reader, writer = await asyncio.open_connection(self._host, self._port)
+        writer.write(f"GET {path} HTTP/1.1\r\n{self._headers}".encode())
+        try:
+            head = await reader.readuntil(b"\r\n\r\n")
+        except (asyncio.IncompleteReadError, ConnectionError) as exc:
+            writer.close()
+            partial = isinstance(exc, asyncio.IncompleteReadError) and exc.partial
+            if reused and not partial:
+                return await self.get(path)
+            raise
+        status_line, *fields = head.decode("latin-1").split("\r\n")
+        status = int(status_line.split(" ", 2)[1])
+        lengths = [
+            v for k, _, v in (f.partition(":") for f in fields) if k.lower() == "content-length"
+        ]
+        length = int(lengths[0]) if lengths else None
+        if length is None:
+            writer.close()
+            raise RuntimeError(f"GET {path}: {status_line} without a Content-Length")
+        body = await reader.readexactly(length)
+        if status != 200:
+            writer.close()
+            raise RuntimeError(f"GET {path}: {status_line}")
+        self._idle.append((reader, writer))
+        return body
+
+    def close(self) -> None:
+        for _, writer in self._idle:
+            writer.close()
+        self._idle.clear()
+
+
+@dataclass
+class RestLatencies:
+    lean: list[float] = field(default_factory=list)
+    httpx: list[float] = field(default_factory=list)
+    errors: list[str] = field(default_factory=list)
+
+
 async def rest_load(
-    client: httpx.AsyncClient, path: str, rate: float, stop: asyncio.Event
-) -> list[float]:
-    latencies: list[float] = []
+    client: httpx.AsyncClient, lean: LeanGet, path: str, rate: float, stop: asyncio.Event
+) -> RestLatencies:
+    """Poll `path` at `rate` requests/s, alternating between the lean client and httpx."""
+    latencies = RestLatencies()
     interval = 1.0 / rate
     pending: set[asyncio.Task[None]] = set()
 
-    async def one() -> None:
+    async def one(with_httpx: bool) -> None:
         start = time.perf_counter()
-        response = await client.get(path)
-        response.raise_for_status()
-        latencies.append((time.perf_counter() - start) * 1000.0)
+        try:
+            if with_httpx:
+                response = await client.get(path)
+                response.raise_for_status()
+            else:
+                await lean.get(path)
+        except (httpx.HTTPError, OSError, RuntimeError, asyncio.IncompleteReadError) as exc:
+            latencies.errors.append(f"{'httpx' if with_httpx else 'lean'}: {exc!r}")
+            return
+        elapsed = (time.perf_counter() - start) * 1000.0
+        (latencies.httpx if with_httpx else latencies.lean).append(elapsed)
 
     next_at = time.perf_counter()
+    n = 0
     while not stop.is_set():
-        task = asyncio.create_task(one())
+        task = asyncio.create_task(one(with_httpx=n % 2 == 1))
+        n += 1
         pending.add(task)
         task.add_done_callback(pending.discard)
         next_at += interval
         with contextlib.suppress(TimeoutError):
             await asyncio.wait_for(stop.wait(), max(0.0, next_at - time.perf_counter()))
     await asyncio.gather(*pending, return_exceptions=True)
+    lean.close()
     return latencies
 
 
@@ -282,12 +354,13 @@ def load_process(conn: multiprocessing.connection.Connection, spec: LoadSpec) ->
 
 async def _load(
     conn: multiprocessing.connection.Connection, spec: LoadSpec
-) -> tuple[list[float], list[float], int]:
+) -> tuple[RestLatencies, list[float], int]:
     stop = asyncio.Event()
     headers = {"Authorization": f"Bearer {spec.token}"}
     ws_latencies: list[float] = []
     async with httpx.AsyncClient(base_url=spec.base_url, headers=headers, timeout=30) as client:
-        rest = asyncio.create_task(rest_load(client, spec.job_path, spec.rate, stop))
+        lean = LeanGet(client.base_url.host, int(client.base_url.port or 80), spec.token)
+        rest = asyncio.create_task(rest_load(client, lean, spec.job_path, spec.rate, stop))
         listeners = [
             asyncio.create_task(ws_listener(spec.ws_url, stop, ws_latencies))
             for _ in range(spec.clients)
@@ -425,9 +498,13 @@ async def run(
         "events": job["event_count"],
     }
     if loaded:
-        out["rest_requests"] = len(rest)
-        out["rest_p50_ms"] = round(statistics.median(rest), 2) if rest else None
-        out["rest_p99_ms"] = round(percentile(rest, 0.99), 2)
+        out["rest_requests"] = len(rest.lean) + len(rest.httpx)
+        out["rest_p50_ms"] = round(statistics.median(rest.lean), 2) if rest.lean else None
+        out["rest_p99_ms"] = round(percentile(rest.lean, 0.99), 2)
+        out["rest_httpx_p50_ms"] = round(statistics.median(rest.httpx), 2) if rest.httpx else None
+        out["rest_httpx_p99_ms"] = round(percentile(rest.httpx, 0.99), 2)
+        out["rest_errors"] = len(rest.errors)
+        out["rest_first_errors"] = rest.errors[:5]
         out["ws_messages"] = len(ws_latencies)
         out["ws_p99_ms"] = round(percentile(ws_latencies, 0.99), 2)
         out["ws_cutoffs"] = cutoffs
@@ -457,11 +534,11 @@ def end_load(process: multiprocessing.process.BaseProcess) -> None:
 
 async def stop_load(
     process: multiprocessing.process.BaseProcess, conn: multiprocessing.connection.Connection
-) -> tuple[list[float], list[float], int]:
+) -> tuple[RestLatencies, list[float], int]:
     conn.send("stop")
     rest, ws, cutoffs = await asyncio.to_thread(conn.recv)
     await asyncio.to_thread(process.join)
-    return list(rest), list(ws), int(cutoffs)
+    return rest, list(ws), int(cutoffs)
 
 
 def table(quiet: dict[str, Any], loaded: dict[str, Any]) -> str:
@@ -481,7 +558,9 @@ def table(quiet: dict[str, Any], loaded: dict[str, Any]) -> str:
             f"{quiet['grasp_from_open_sim_s']}",
             "",
         ),
-        ("REST p99 at 200 req/s (ms)", f"{loaded.get('rest_p99_ms')}", "<= 25"),
+        ("REST requests / errors", f"{loaded['rest_requests']} / {loaded['rest_errors']}", ""),
+        ("REST p99 at 200 req/s, lean client (ms)", f"{loaded.get('rest_p99_ms')}", "<= 25"),
+        ("REST p99, httpx client (ms)", f"{loaded.get('rest_httpx_p99_ms')}", ""),
         ("websocket p99, 50 clients (ms)", f"{loaded.get('ws_p99_ms')}", "<= 50"),
     ]
     width = max(len(r[0]) for r in rows)
@@ -493,8 +572,14 @@ def table(quiet: dict[str, Any], loaded: dict[str, Any]) -> str:
 def loaded_table(loaded: dict[str, Any]) -> str:
     rows = [
         ("job state", f"{loaded['state']}", ""),
-        ("REST requests / p50 (ms)", f"{loaded['rest_requests']} / {loaded['rest_p50_ms']}", ""),
-        ("REST p99 at 200 req/s (ms)", f"{loaded['rest_p99_ms']}", "<= 25"),
+        ("REST requests / errors", f"{loaded['rest_requests']} / {loaded['rest_errors']}", ""),
+        (
+            "REST p50 lean / httpx (ms)",
+            f"{loaded['rest_p50_ms']} / {loaded['rest_httpx_p50_ms']}",
+            "",
+        ),
+        ("REST p99 at 200 req/s, lean client (ms)", f"{loaded['rest_p99_ms']}", "<= 25"),
+        ("REST p99, httpx client (ms)", f"{loaded['rest_httpx_p99_ms']}", ""),
         ("websocket messages / cut off", f"{loaded['ws_messages']} / {loaded['ws_cutoffs']}", ""),
         ("websocket p99, 50 clients (ms)", f"{loaded['ws_p99_ms']}", "<= 50"),
     ]
