@@ -56,6 +56,20 @@ class ArmPlant(Protocol):
         ...
 
 
+class PoseCache:
+    """tool0 for the joints last asked about: the controller is asked for the pose after
+    every command, and the joints have rarely changed since."""
+
+    def __init__(self) -> None:
+        self._last: tuple[Joints, tuple[Vec3, Quat, Config]] | None = None
+
+    def of(self, joints: Joints) -> tuple[Vec3, Quat, Config]:
+        if self._last is None or self._last[0] != joints:
+            pose = irb140.forward(joints)
+            self._last = (joints, (pose.position_mm, pose.quaternion, pose.config))
+        return self._last[1]
+
+
 class KinematicArm:
     """An ArmPlant without physics: exact forward/inverse kinematics, timed on the wall clock.
 
@@ -82,17 +96,13 @@ class KinematicArm:
         self._stop = asyncio.Event()
         self._idle = asyncio.Event()
         self._idle.set()
-        self._pose: tuple[Joints, tuple[Vec3, Quat, Config]] | None = None
+        self._pose = PoseCache()
 
     def joints(self) -> Joints:
         return self._joints
 
     def tcp_pose(self) -> tuple[Vec3, Quat, Config]:
-        # The controller is asked for the pose after every command; joints rarely changed.
-        if self._pose is None or self._pose[0] != self._joints:
-            pose = irb140.forward(self._joints)
-            self._pose = (self._joints, (pose.position_mm, pose.quaternion, pose.config))
-        return self._pose[1]
+        return self._pose.of(self._joints)
 
     async def move_abs_joints(self, joints: Joints) -> None:
         try:

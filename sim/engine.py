@@ -6,14 +6,16 @@ PyBullet steps, then the plants read encoders and contacts (grasp, clamp) and th
 rules look at what now rests where. Only then does the clock advance, waking whatever
 awaited this moment. `run` paces the steps against the wall clock by the speed factor, or
 as fast as the machine allows ("max") while anything awaits sim time and at real time
-while nothing does, yielding to the servers between batches.
+while nothing does, yielding to the servers between batches. In the co-simulation
+(sim.cosim) the controllers tick in other processes: `before_step` hooks, awaited before
+each step, exchange their ticks; in-process there are none.
 """
 
 from __future__ import annotations
 
 import asyncio
 import time
-from collections.abc import Callable
+from collections.abc import Awaitable, Callable
 from typing import Protocol
 
 import structlog
@@ -88,6 +90,9 @@ class SimEngine:
             raise
         self.tickers: list[Ticker] = []
         self.after_step: list[Callable[[], None]] = []
+        self.before_step: list[Callable[[], Awaitable[None]]] = []
+        """Awaited before each step `run` / `run_for` take: the co-simulation's lockstep
+        exchange with controllers in other processes (sim.cosim). None in-process."""
         self.steps = 0
         self._settle()
 
@@ -131,6 +136,8 @@ class SimEngine:
             due = sim0 + (time.perf_counter() - wall0) * speed
             done = 0
             while self.clock.now + dt <= due and done < batch:
+                for hook in self.before_step:
+                    await hook()
                 self.step()
                 done += 1
             if done == batch:
@@ -153,6 +160,8 @@ class SimEngine:
             if self.busy:
                 paced_from = None
                 for _ in range(batch):
+                    for hook in self.before_step:
+                        await hook()
                     self.step()
                 await asyncio.sleep(0)
                 continue
@@ -162,6 +171,8 @@ class SimEngine:
             due = sim0 + (time.perf_counter() - wall0)
             done = 0
             while self.clock.now + dt <= due and done < batch and not self.busy:
+                for hook in self.before_step:
+                    await hook()
                 self.step()
                 done += 1
             await asyncio.sleep(0 if done == batch else _PACE_SLEEP_S)
@@ -174,6 +185,8 @@ class SimEngine:
             for _ in range(batch):
                 if self.clock.now >= end - 1e-9:
                     break
+                for hook in self.before_step:
+                    await hook()
                 self.step()
             await asyncio.sleep(0)
 

@@ -170,6 +170,53 @@ class PortSettings(_Model):
     gripper: int = Field(2301, ge=0, le=65535)
     fixture: int = Field(2302, ge=0, le=65535)
     camera: int = Field(8081, ge=0, le=65535)
+    bus: int = Field(
+        2390,
+        ge=0,
+        le=65535,
+        description="the co-simulation's world bus (`flexcell sim world`): where the device "
+        "processes reach the physics world; clear of the device ports above and of the "
+        "supervisor's API (8000)",
+    )
+
+
+class CosimSettings(_Model):
+    """The co-simulation's world bus (sim.cosim): framing limits, timeouts, update rates."""
+
+    max_frame_bytes: int = Field(
+        16 << 20, ge=1024, description="a world-bus frame longer than this is a protocol error"
+    )
+    connect_timeout_s: float = Field(
+        60.0,
+        gt=0,
+        description="a device process retries reaching the world this long before it gives up",
+    )
+    connect_retry_s: float = Field(0.2, gt=0, description="pause between those attempts")
+    handshake_timeout_s: float = Field(
+        10.0, gt=0, description="how long either end waits for the other's hello / welcome"
+    )
+    tick_timeout_s: float = Field(
+        30.0,
+        gt=0,
+        description="the world waits this long for an engaged controller's tick before it "
+        "drops that device's link (the physics does not run ahead of it)",
+    )
+    request_timeout_s: float = Field(
+        30.0, gt=0, description="a device's request to the world (a scene) fails after this"
+    )
+    idle_sync_steps: int = Field(
+        24,
+        ge=1,
+        description="an idle controller gets its plant's sensors and the sim clock every this "
+        "many physics steps, without the world waiting for it (its host commands run on a "
+        "lockstepped tick with fresh sensors anyway)",
+    )
+    arm_state_steps: int = Field(
+        6,
+        ge=1,
+        description="while the arm moves the world pushes its joints to the robot device every "
+        "this many steps (its pose queries during a motion); exact at every motion's end",
+    )
 
 
 Speed = float | Literal["max"]
@@ -183,4 +230,5 @@ class SimSettings(_Model):
     fixture: FixturePlantSettings = FixturePlantSettings()
     assembly: AssemblySettings = AssemblySettings()
     ports: PortSettings = PortSettings()
+    cosim: CosimSettings = CosimSettings()
     host: Literal["127.0.0.1"] = "127.0.0.1"

@@ -1,0 +1,1 @@
+"""Co-simulation: the emulated devices in separate processes around one physics world."""
