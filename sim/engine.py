@@ -14,6 +14,7 @@ each step, exchange their ticks; in-process there are none.
 from __future__ import annotations
 
 import asyncio
+import random
 import time
 from collections.abc import Awaitable, Callable
 from typing import Protocol
@@ -88,6 +89,9 @@ class SimEngine:
         except BaseException:
             self.world.close()
             raise
+        self.operator_rng = random.Random(seed)
+        """The scripted operator's draws (where a placed or moved part goes): one stream per
+        cell, so repeated actions land at different spots and a run is repeatable."""
         self.tickers: list[Ticker] = []
         self.after_step: list[Callable[[], None]] = []
         self.before_step: list[Callable[[], Awaitable[None]]] = []

@@ -28,7 +28,7 @@ class Operator:
 
     def _placer(self) -> Placer:
         w = self._engine.world
-        placer = Placer(w, seed=self._engine.steps)
+        placer = Placer(w, seed=self._engine.operator_rng.getrandbits(32))
         for part in w.parts.values():
             pos, _ = w.part_pose(part.name)
             placer.taken[part.name] = (pos[0], pos[1], 40.0)

@@ -44,6 +44,9 @@ supervisor's grasp planner still counts the shaft and the small gear as obstacle
 it last saw them on the table (POS1, POS2) after they were picked (see the report)."""
 MOVED_AT_LEAST_MM = 80.0
 """A gear moved less than this could still be caught by the fingers preshaped for it."""
+MOVE_TRIES = 20
+"""The operator puts the gear at a random free spot of its subregion, and a spot that far
+from where it lay comes up about half the time: 3 tries would miss one run in 8."""
 
 
 def held_for(kind: str) -> Callable[[Message], bool]:
@@ -178,7 +181,7 @@ async def test_device_faults_in_the_emulators_hold_and_resume_to_a_complete_asse
         # the grasp is planned where it was.
         await job.until(step_event("grasp_plan", operation=BIG_GEAR_OP), "big gear's plan")
         was = (await sim.part("big_gear")).position_mm
-        for _ in range(3):
+        for _ in range(MOVE_TRIES):
             await sim.operate("move", "big_gear", GEAR_REGION)
             now = (await sim.part("big_gear")).position_mm
             if math.dist(was[:2], now[:2]) >= MOVED_AT_LEAST_MM:
