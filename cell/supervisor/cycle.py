@@ -523,10 +523,25 @@ class OperationCycle:
         attempt: int,
     ) -> dict[str, Any] | None:
         """Pregrasp, preshape, approach, close; the grasp step's outputs when every pad used
-        reports contact, None otherwise."""
+        reports contact, None otherwise.
+
+        The fingers are preshaped over the pregrasp at the transfer height, above everything
+        in the cell: turning to a new configuration, B and C sweep a circle of the pads'
+        home radius (147 mm) round the gripper axis, and lower down that circle reaches into
+        the fixture's housing beside a part lying near it, where a finger jams (its pad then
+        reads a contact that is not the part's, and the part is held by two fingers only).
+        The approach then runs straight down the tool axis through the pregrasp."""
         gripper = self.ctx.devices.devices.gripper
-        await self.move_step("pregrasp", poses.pregrasp, op, linear=False)
+        await self.move_step("pregrasp", self._over(poses), op, linear=False)
         await self._preshape("preshape", op, config, opening_mm)
+        state = self.ctx.devices.gripper_state
+        if state is not None and state.config is not config:
+            raise HoldRequired(
+                "preshape_failed",
+                f"the fingers did not reach configuration {int(config)} for the {op.part} "
+                "(something blocks a finger's turn): clear the gripper, then resume",
+                ("retry",),
+            )
         await self.move_step("approach", poses.grasp, op)
 
         async def close() -> dict[str, Any]:
