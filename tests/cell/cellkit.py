@@ -7,7 +7,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from fakes import FakeFinder, World, fake_devices
+from fakes import FakeFinder, FakeGripper, World, fake_devices
 
 from cell.grasp.model import Orientation
 from cell.grasp.parts import load_parts
@@ -61,12 +61,12 @@ class Cell:
         return self.service.services.bus
 
 
-async def open_cell(tmp: Path, world: World) -> Cell:
+async def open_cell(tmp: Path, world: World, gripper: FakeGripper | None = None) -> Cell:
     settings = settings_for(tmp)
     parts = load_parts()
     service = await build_service(
         settings,
-        fake_devices(world),
+        fake_devices(world, gripper),
         FakeFinder(world),
         PlannerGrasper(parts, settings.grasp),
         mip_sequencer(settings.solver),

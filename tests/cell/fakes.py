@@ -318,8 +318,11 @@ def _to_segment(
     return float(np.linalg.norm(p - (start + f * d)))
 
 
-def fake_devices(world: World) -> CellDevices:
-    return CellDevices(FakeArm(world), FakeGripper(world), FakeFixture(world), FakeCamera())
+def fake_devices(world: World, gripper: FakeGripper | None = None) -> CellDevices:
+    """Fakes of the four devices over `world`; `gripper` stands in for the plain fake one."""
+    return CellDevices(
+        FakeArm(world), gripper or FakeGripper(world), FakeFixture(world), FakeCamera()
+    )
 
 
 class FakeFinder:

@@ -13,14 +13,10 @@ from collections.abc import AsyncIterator
 from pathlib import Path
 
 import pytest
-from cellkit import Cell, plain_world, settings_for
-from fakes import FakeArm, FakeCamera, FakeFinder, FakeFixture, FakeGripper, World
+from cellkit import Cell, open_cell, plain_world
+from fakes import FakeGripper, World
 from test_supervisor_runs import run_to_complete
 
-from cell.grasp.parts import load_parts
-from cell.service import build_service
-from cell.supervisor.adapters import PlannerGrasper, mip_sequencer
-from cell.supervisor.devices import CellDevices
 from drivers.devices.galil_gripper import GraspFailed
 from drivers.devices.interfaces import ContactReport, GripperState
 
@@ -56,15 +52,7 @@ class SlidOffPad(FakeGripper):
 async def cell_with(tmp_path: Path, c_stopped_mm: float) -> tuple[Cell, SlidOffPad]:
     world = plain_world()
     gripper = SlidOffPad(world, c_stopped_mm)
-    settings = settings_for(tmp_path)
-    service = await build_service(
-        settings,
-        CellDevices(FakeArm(world), gripper, FakeFixture(world), FakeCamera()),
-        FakeFinder(world),
-        PlannerGrasper(load_parts(), settings.grasp),
-        mip_sequencer(settings.solver),
-    )
-    return Cell(world, service, settings), gripper
+    return await open_cell(tmp_path, world, gripper), gripper
 
 
 @pytest.fixture

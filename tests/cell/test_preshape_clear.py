@@ -15,14 +15,10 @@ from collections.abc import AsyncIterator
 from pathlib import Path
 
 import pytest
-from cellkit import Cell, plain_world, prompt_opened, settings_for, state_is, wait_event
-from fakes import FakeArm, FakeCamera, FakeFinder, FakeFixture, FakeGripper, World
+from cellkit import Cell, open_cell, plain_world, prompt_opened, state_is, wait_event
+from fakes import FakeGripper, World
 from test_supervisor_runs import run_to_complete, start_job, submit
 
-from cell.grasp.parts import load_parts
-from cell.service import build_service
-from cell.supervisor.adapters import PlannerGrasper, mip_sequencer
-from cell.supervisor.devices import CellDevices
 from drivers.devices.interfaces import ContactReport, FingerConfig
 
 
@@ -54,15 +50,7 @@ async def cell_with(
 ) -> tuple[Cell, RecordingGripper]:
     world = plain_world()
     gripper = RecordingGripper(world, stall_at)
-    settings = settings_for(tmp_path)
-    service = await build_service(
-        settings,
-        CellDevices(FakeArm(world), gripper, FakeFixture(world), FakeCamera()),
-        FakeFinder(world),
-        PlannerGrasper(load_parts(), settings.grasp),
-        mip_sequencer(settings.solver),
-    )
-    return Cell(world, service, settings), gripper
+    return await open_cell(tmp_path, world, gripper), gripper
 
 
 @pytest.fixture
