@@ -534,14 +534,6 @@ class OperationCycle:
         gripper = self.ctx.devices.devices.gripper
         await self.move_step("pregrasp", self._over(poses), op, linear=False)
         await self._preshape("preshape", op, config, opening_mm)
-        state = self.ctx.devices.gripper_state
-        if state is not None and state.config is not config:
-            raise HoldRequired(
-                "preshape_failed",
-                f"the fingers did not reach configuration {int(config)} for the {op.part} "
-                "(something blocks a finger's turn): clear the gripper, then resume",
-                ("retry",),
-            )
         await self.move_step("approach", poses.grasp, op)
 
         async def close() -> dict[str, Any]:
