@@ -25,7 +25,7 @@ from drivers.devices.interfaces import Frame, Intrinsics
 from plans.layout import DEFAULT_LAYOUT, load_layout
 from sim.camera import SimCamera, camera_intrinsics
 from sim.camera_server import CameraServer
-from sim.engine import SimEngine
+from sim.engine import SimEngine, report_run_end
 from sim.galil.controller import DmcController
 from sim.galil.server import GalilServer
 from sim.galil.settings import GalilServerSettings
@@ -37,12 +37,6 @@ from sim.settings import SimSettings
 from sim.truth import GroundTruth
 
 log = structlog.get_logger(__name__)
-
-
-def _report_physics_end(task: asyncio.Task[None]) -> None:
-    # A physics loop that dies leaves every server answering but nothing moving: say so.
-    if not task.cancelled() and task.exception() is not None:
-        log.error("sim.physics_failed", error=repr(task.exception()))
 
 
 class SimCell:
@@ -144,7 +138,7 @@ class SimCell:
                 self._servers.append(server)
             self._stop.clear()
             self._physics = asyncio.create_task(engine.run(s.speed, self._stop), name="sim-physics")
-            self._physics.add_done_callback(_report_physics_end)
+            self._physics.add_done_callback(report_run_end)
         except BaseException:
             await self.close()
             raise

@@ -39,6 +39,13 @@ _PACE_SLEEP_S = 0.002
 """Real-time pacing: the loop sleeps this long when it is ahead of the wall clock."""
 
 
+def report_run_end(task: asyncio.Task[None]) -> None:
+    """Done-callback for the task running `SimEngine.run`: a physics loop that dies leaves
+    every server answering but nothing moving, so say so."""
+    if not task.cancelled() and task.exception() is not None:
+        log.error("sim.physics_failed", error=repr(task.exception()))
+
+
 class Ticker(Protocol):
     def tick(self, dt: float) -> None: ...
 

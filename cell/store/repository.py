@@ -19,7 +19,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Final
 
-from sqlalchemy import Engine, create_engine, event, func, select
+from sqlalchemy import Engine, Select, create_engine, event, func, select
 from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
 
@@ -211,20 +211,12 @@ class Repository:
         self, job_id: str, job_seq: int, limit: int = 1000
     ) -> list[EventRecord]:
         with self._tx() as session:
-            rows = session.scalars(
-                select(EventRow)
-                .where(EventRow.job_id == job_id, EventRow.job_seq > job_seq)
-                .order_by(EventRow.seq)
-                .limit(limit)
-            )
+            rows = session.scalars(_job_events(job_id, job_seq, limit))
             return [EventRecord.of(r) for r in rows]
 
     def count_events(self, job_id: str) -> int:
         with self._tx() as session:
-            count = session.scalar(
-                select(func.count()).select_from(EventRow).where(EventRow.job_id == job_id)
-            )
-            return int(count or 0)
+            return int(session.scalar(_event_count(job_id)) or 0)
 
     def last_seq(self) -> int:
         with self._tx() as session:
@@ -272,10 +264,7 @@ class Repository:
 
     def list_steps(self, job_id: str) -> list[StepRecord]:
         with self._tx() as session:
-            rows = session.scalars(
-                select(StepRow).where(StepRow.job_id == job_id).order_by(StepRow.id)
-            )
-            return [StepRecord.of(r) for r in rows]
+            return [StepRecord.of(r) for r in session.scalars(_job_steps(job_id))]
 
     # operator actions
 
@@ -379,23 +368,10 @@ class Repository:
         with self._tx() as session:
             job = self._job_row(session, job_id)
             first = max(events_after_job_seq, job.last_job_seq - event_limit)
-            events = session.scalars(
-                select(EventRow)
-                .where(EventRow.job_id == job_id, EventRow.job_seq > first)
-                .order_by(EventRow.seq)
-                .limit(event_limit)
-            )
-            steps = session.scalars(
-                select(StepRow)
-                .where(StepRow.job_id == job_id, StepRow.id > steps_after_id)
-                .order_by(StepRow.id)
-            )
-            prompts = session.scalars(
-                select(PromptRow).where(PromptRow.job_id == job_id).order_by(PromptRow.created_at)
-            )
-            count = session.scalar(
-                select(func.count()).select_from(EventRow).where(EventRow.job_id == job_id)
-            )
+            events = session.scalars(_job_events(job_id, first, event_limit))
+            steps = session.scalars(_job_steps(job_id, steps_after_id))
+            prompts = session.scalars(_job_prompts(job_id))
+            count = session.scalar(_event_count(job_id))
             return JobChanges(
                 job=JobRecord.of(job),
                 prompts=[PromptRecord.of(r) for r in prompts],
@@ -406,10 +382,7 @@ class Repository:
 
     def list_prompts(self, job_id: str) -> list[PromptRecord]:
         with self._tx() as session:
-            rows = session.scalars(
-                select(PromptRow).where(PromptRow.job_id == job_id).order_by(PromptRow.created_at)
-            )
-            return [PromptRecord.of(r) for r in rows]
+            return [PromptRecord.of(r) for r in session.scalars(_job_prompts(job_id))]
 
     # helpers
 
@@ -427,3 +400,29 @@ class Repository:
         for name, value in fields.items():
             setattr(row, name, value)
         row.updated_at = self._clock()
+
+
+# The per-job reads, shared by the single-table methods and `job_changes`.
+
+
+def _job_events(job_id: str, after_job_seq: int, limit: int) -> Select[EventRow]:
+    return (
+        select(EventRow)
+        .where(EventRow.job_id == job_id, EventRow.job_seq > after_job_seq)
+        .order_by(EventRow.seq)
+        .limit(limit)
+    )
+
+
+def _event_count(job_id: str) -> Select[int]:
+    return select(func.count()).select_from(EventRow).where(EventRow.job_id == job_id)
+
+
+def _job_steps(job_id: str, after_id: int = 0) -> Select[StepRow]:
+    return (
+        select(StepRow).where(StepRow.job_id == job_id, StepRow.id > after_id).order_by(StepRow.id)
+    )
+
+
+def _job_prompts(job_id: str) -> Select[PromptRow]:
+    return select(PromptRow).where(PromptRow.job_id == job_id).order_by(PromptRow.created_at)

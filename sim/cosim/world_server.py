@@ -40,7 +40,7 @@ from sim.cosim.protocol import (
     Welcome,
     check_version,
 )
-from sim.engine import SimEngine
+from sim.engine import SimEngine, report_run_end
 from sim.operator import Operator
 from sim.part_dims import DEFAULT_PLAN, load_part_dims
 from sim.scenario import Scenario
@@ -124,7 +124,7 @@ class WorldServer:
                 self._physics = asyncio.create_task(
                     engine.run(s.speed, self._stop), name="world-physics"
                 )
-                self._physics.add_done_callback(_report_physics_end)
+                self._physics.add_done_callback(report_run_end)
         except BaseException:
             await self.close()
             raise
@@ -155,7 +155,6 @@ class WorldServer:
             camera.close("the world is shutting down", tell_peer=True)
         if self.arm_service is not None:
             self.arm_service.disconnect("the world is shutting down")
-        if self.arm_service is not None:
             await self.arm_service.close()
         if self._engine is not None:
             for role, stats in self.lockstep_stats().items():
@@ -285,8 +284,3 @@ def _with_ping(connection: BusConnection, handler: Handler) -> Handler:
             handler(message)
 
     return handle
-
-
-def _report_physics_end(task: asyncio.Task[None]) -> None:
-    if not task.cancelled() and task.exception() is not None:
-        log.error("cosim.physics_failed", error=repr(task.exception()))
