@@ -9,6 +9,7 @@ is written here.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 
 @dataclass(frozen=True)
@@ -18,9 +19,16 @@ class AxisSpec:
     counts_per_unit: float
     """Encoder counts per mm (linear) or per degree (rotary)."""
     travel: float
-    """Full travel in mm or degrees from home (the reverse limit switch, position 0)."""
+    """Full travel in mm or degrees from home (position 0)."""
     max_speed: float
     """Data-sheet speed in mm/s or deg/s."""
+    home_switch: Literal["reverse", "forward"] = "reverse"
+    """The limit switch the axis homes to; position 0 is defined there."""
+
+    @property
+    def away_sign(self) -> int:
+        """The sign of positions away from home: travel runs from 0 to away_sign * travel."""
+        return 1 if self.home_switch == "reverse" else -1
 
     @property
     def travel_counts(self) -> int:
