@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import os
 import shutil
 import threading
 from collections.abc import AsyncIterator, Callable
@@ -178,9 +179,11 @@ async def test_operator_assembles_shaft_gear_pin_from_the_console(
         await expect(prompt.locator(".instruction")).to_have_text(missing, **wait)
         await expect(page.locator("#frame-caption")).to_contain_text("with vision overlay", **wait)
         await page.screenshot(path=artifacts / "sim_02_part_missing.png", full_page=True)
-        # The README's picture: a prompt, the camera with its overlay, the graph, slow steps.
-        DOCS_IMG.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(artifacts / "sim_02_part_missing.png", DOCS_IMG / "console.png")
+        # The docs' picture (a prompt, the camera with its overlay, the graph, slow steps) is
+        # refreshed only on request, so that a test run leaves the working tree as it was.
+        if os.environ.get("FLEXCELL_UPDATE_DOC_IMAGES") == "1":
+            DOCS_IMG.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(artifacts / "sim_02_part_missing.png", DOCS_IMG / "console.png")
         heaviest = await first_visit_bytes(browser, url)
         record(artifacts, "first_load_emulated", {"with_frame_and_overlay_bytes": heaviest})
         assert heaviest < FIRST_LOAD_LIMIT
