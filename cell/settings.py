@@ -10,12 +10,15 @@ from __future__ import annotations
 
 import secrets
 import tomllib
+import types
+import typing
 from contextvars import ContextVar
 from pathlib import Path
 from typing import Any, Literal
 
 import yaml
 from pydantic import (
+    BaseModel,
     Field,
     SecretStr,
     TypeAdapter,
@@ -523,8 +526,45 @@ def read_config_file(path: Path) -> dict[str, Any]:
     return data
 
 
+def _members(annotation: Any) -> tuple[Any, ...]:
+    """The types an annotation admits (`X | None` gives X and NoneType; tags unwrapped)."""
+    origin = typing.get_origin(annotation)
+    if origin is typing.Annotated:
+        return _members(typing.get_args(annotation)[0])
+    if origin in (typing.Union, types.UnionType):
+        return tuple(m for arg in typing.get_args(annotation) for m in _members(arg))
+    return (annotation,)
+
+
+def resolve_file_paths(data: dict[str, Any], model: type[BaseModel], base: Path) -> dict[str, Any]:
+    """`data` with every relative path that `model` types as a Path made relative to `base`.
+
+    A config file's paths name files beside it, wherever the service is started from; paths
+    from the environment or the command line stay relative to the working directory."""
+    resolved = dict(data)
+    for key, value in data.items():
+        field = model.model_fields.get(key)
+        if field is None:
+            continue  # validation names the unknown key
+        members = _members(field.annotation)
+        if isinstance(value, str) and Path in members and not Path(value).is_absolute():
+            resolved[key] = str(base / value)
+        elif isinstance(value, dict):
+            nested = [m for m in members if isinstance(m, type) and issubclass(m, BaseModel)]
+            # Of a union's models (the camera's kinds), the one that has every key given.
+            fitting = [m for m in nested if value.keys() <= m.model_fields.keys()]
+            if fitting or nested:
+                resolved[key] = resolve_file_paths(value, (fitting or nested)[0], base)
+    return resolved
+
+
 def load_settings(config: Path | None = None, **overrides: Any) -> Settings:
-    token = _file_data.set(read_config_file(config) if config else {})
+    file_data = (
+        resolve_file_paths(read_config_file(config), Settings, config.resolve().parent)
+        if config
+        else {}
+    )
+    token = _file_data.set(file_data)
     try:
         return Settings(**overrides)
     finally:

@@ -67,3 +67,31 @@ def test_unknown_keys_and_short_tokens_are_refused(tmp_path: Path) -> None:
         load_settings(path)
     with pytest.raises(ConfigError, match="cannot read"):
         load_settings(tmp_path / "missing.yaml")
+
+
+def test_relative_paths_in_a_file_name_files_beside_it(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    config_dir = tmp_path / "etc"
+    config_dir.mkdir()
+    config = config_dir / "cell.toml"
+    config.write_text(
+        'data_dir = "state"\n'
+        f'plan_dir = "{tmp_path / "plans"}"\n'
+        "[devices.gripper]\n"
+        'program = "programs/gripper.dmc"\n'
+        "[devices.camera]\n"
+        'kind = "opencv"\n'
+        'calibration_file = "../calibration/webcam.yaml"\n'
+    )
+    elsewhere = tmp_path / "run"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    settings = load_settings(config)
+    assert settings.data_dir == config_dir / "state"
+    assert settings.plan_dir == tmp_path / "plans"
+    assert settings.devices.gripper.program == config_dir / "programs" / "gripper.dmc"
+    assert settings.devices.camera.calibration_file == config_dir / "../calibration/webcam.yaml"
+    # The environment's paths are the shell's: relative to where the service starts.
+    monkeypatch.setenv("FLEXCELL_DATA_DIR", "var2")
+    assert load_settings(config).data_dir == Path("var2")
