@@ -1,8 +1,10 @@
 """The flexible gripper's physics behind its emulated DMC-21x3 (a `sim.plant.MotorPlant`).
 
-Axes A, B, C close the fingers (counts from home, the reverse limit switch at 0, fully open);
-axis D turns fingers B and C. Tactile input n (1-3 for A-C) reads 0 only while that
-finger's pad presses on something with at least the threshold normal force. A part is held
+Axes A, B, C close the fingers and axis D turns the pair A and B, each homed (0, fully open)
+at the limit switch `drivers.galil.io_map.GRIPPER` names and counting away from it with the
+axis' sign: finger A's forward switch is home and it closes toward negative counts. Tactile
+input n (1-3 for A-C) reads 0 only while that finger's pad presses on something with at
+least the threshold normal force. A part is held
 (fixed to the palm by a constraint) once at least `hold_min_fingers` powered pads press on
 it, and stays held while that many of those fingers stay powered and closed; it drops as
 soon as fewer than that stay powered (motors off), or once they have been opened from where
@@ -19,7 +21,7 @@ import numpy as np
 import pybullet as p
 import structlog
 
-from drivers.galil.io_map import GRIPPER
+from drivers.galil.io_map import FINGERS, GRIPPER, TURNING_FINGERS
 from drivers.rapid.irb140 import quat_from_matrix
 from sim import assembly_geometry as ag
 from sim.attachments import Attachment, Attachments, contact_forces
@@ -31,8 +33,6 @@ from sim.settings import GripperPlantSettings
 from sim.world import World
 
 log = structlog.get_logger(__name__)
-
-FINGER_AXES = ("A", "B", "C")
 
 
 class GripperPlant(ServoPlant):
@@ -66,20 +66,20 @@ class GripperPlant(ServoPlant):
                 finger,
                 forward_switch_overtravel=g.overtravel - 0.5,
             )
-            for axis in FINGER_AXES
+            for axis in FINGERS
         }
         self._servos["D"] = ServoAxis(
             GRIPPER.axis("D"),
-            (j["rotate_B"], j["rotate_C"]),
+            tuple(j[f"rotate_{finger}"] for finger in TURNING_FINGERS),
             True,
             rotation,
             forward_switch_overtravel=g.rotation_overtravel,
         )
-        for axis, start in zip(FINGER_AXES, start_mm, strict=True):
+        for axis, start in zip(FINGERS, start_mm, strict=True):
             self._servos[axis].start_at(world.client, world.robot, start)
         self._servos["D"].start_at(world.client, world.robot, start_rotation_deg)
-        self._pads = {axis: world.robot_links[f"pad_{axis}"] for axis in FINGER_AXES}
-        self._pad_forces: dict[str, dict[int, float]] = {axis: {} for axis in FINGER_AXES}
+        self._pads = {axis: world.robot_links[f"pad_{axis}"] for axis in FINGERS}
+        self._pad_forces: dict[str, dict[int, float]] = {axis: {} for axis in FINGERS}
         self._held: Attachment | None = None
         self._overlapping: set[tuple[int, int]] = set()
         """(part, finger link) pairs with contacts off since a drop, until they separate."""
@@ -91,7 +91,7 @@ class GripperPlant(ServoPlant):
     # --- MotorPlant ---------------------------------------------------------------------
 
     def digital_input(self, n: int) -> int:
-        for axis in FINGER_AXES:
+        for axis in FINGERS:
             if GRIPPER.inputs[f"tactile_{axis.lower()}"] == n:
                 return 0 if self.pad_pressed(axis) and not self.tactile_fault.dead else 1
         return 1
@@ -140,7 +140,7 @@ class GripperPlant(ServoPlant):
         if self._overlapping:
             self._restore_contacts()
         if self.tactile_fault.dead:
-            self.tactile_fault.update(any(self._servos[a].servo_on for a in FINGER_AXES))
+            self.tactile_fault.update(any(self._servos[a].servo_on for a in FINGERS))
 
     def forget(self, body: int) -> None:
         """A body taken out of the cell: no finger contacts of it left to restore."""

@@ -58,12 +58,16 @@ class ServoAxis:
     rotary: bool
     tuning: ServoTuning
     forward_switch_overtravel: float = 0.0
-    """How far past the end of travel the forward switch sits (a rotary axis whose last
-    working position is its full travel must not stand on its switch there)."""
+    """How far past the end of travel the switch away from home sits (a rotary axis whose
+    last working position is its full travel must not stand on its switch there). Named for
+    the axes that home at reverse, where that switch is the forward one."""
     setpoint_counts: float = 0.0
     servo_on: bool = True
     _position: float = field(default=0.0, init=False)
-    """Actual position in axis units (mm or deg), read after each physics step."""
+    """Actual position in axis units (mm or deg) from home, read after each physics step.
+
+    The joint runs from home (0) away from it; the encoder counts away from home with the
+    axis' `away_sign`, so an axis homed at its forward switch counts negative."""
 
     def to_joint(self, units: float) -> float:
         return math.radians(units) if self.rotary else units * MM
@@ -78,14 +82,22 @@ class ServoAxis:
     @property
     def position_counts(self) -> float:
         """The encoder reading: whole counts, as a quadrature encoder gives them."""
-        return float(round(self._position * self.spec.counts_per_unit))
+        return float(round(self.spec.away_sign * self._position * self.spec.counts_per_unit))
 
     @property
     def reverse_limit(self) -> bool:
-        return self._position <= self.tuning.limit_tolerance
+        return self._far_switch if self.spec.home_switch == "forward" else self._home_switch
 
     @property
     def forward_limit(self) -> bool:
+        return self._home_switch if self.spec.home_switch == "forward" else self._far_switch
+
+    @property
+    def _home_switch(self) -> bool:
+        return self._position <= self.tuning.limit_tolerance
+
+    @property
+    def _far_switch(self) -> bool:
         end = self.spec.travel + self.forward_switch_overtravel
         return self._position >= end - self.tuning.limit_tolerance
 
@@ -93,7 +105,7 @@ class ServoAxis:
         for joint in self.joints:
             p.resetJointState(body, joint, self.to_joint(units), 0.0, physicsClientId=client)
         self._position = units
-        self.setpoint_counts = units * self.spec.counts_per_unit
+        self.setpoint_counts = self.spec.away_sign * units * self.spec.counts_per_unit
 
     def drive(self) -> tuple[float, float]:
         """The joint velocity demand (joint units/s) and force limit for this step.
@@ -106,7 +118,8 @@ class ServoAxis:
         t = self.tuning
         if not self.servo_on:
             return 0.0, t.limp_friction
-        error = self.setpoint_counts / self.spec.counts_per_unit - self._position
+        error = self.spec.away_sign * self.setpoint_counts / self.spec.counts_per_unit
+        error -= self._position
         speed = max(-self.spec.max_speed, min(self.spec.max_speed, t.gain_per_s * error))
         force = min(t.max_force, t.stiffness_per_unit * abs(error) + t.limp_friction)
         return self.to_joint(speed), force

@@ -90,7 +90,7 @@ class GripperPlantSettings(StrictModel):
     )
     limp_friction_n: float = Field(0.2, ge=0, description="drag on an axis with its motor off")
     limit_tolerance: float = Field(
-        0.004,
+        0.0009,
         gt=0,
         description="mm (or deg) from an end of travel at which its switch trips (under half "
         "an encoder count, so an axis on its switch reads exactly the switch's position)",

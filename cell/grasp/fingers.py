@@ -1,13 +1,13 @@
 """Finger configurations: which one a part needs, and where each pad closes.
 
 Gripper model (tool frame: x, y across the palm, z out of the flange, pointing down in a
-grasp), as the emulated gripper is built (`sim/models/gripper.py`). Finger A is fixed to
-the palm on the +x side and closes along -x through the gripper axis. Fingers B and C sit
-opposite A and turn symmetrically by the configuration's rotation theta
-(`drivers.galil.io_map.FINGER_ROTATION_DEG`: 0, 60, 90 deg) to 180 -/+ theta, closing toward
-the axis: at 0 deg they sit side by side facing A (config 1, long parts), at 60 deg the
-three pads are 120 deg apart (config 2, round parts), at 90 deg B and C face each other and
-A stays open (config 3, two fingers, small parts).
+grasp), as the emulated gripper is built (`sim/models/gripper.py`), with the finger letters of
+`drivers.galil.io_map`. Finger C is fixed to the palm on the +x side and closes along -x
+through the gripper axis. Fingers A and B sit opposite C and turn symmetrically by the
+configuration's rotation theta (`FINGER_ROTATION_DEG`: 0, 60, 90 deg) to 180 -/+ theta,
+closing toward the axis: at 0 deg they sit side by side facing C (config 1, long parts), at
+60 deg the three pads are 120 deg apart (config 2, round parts), at 90 deg A and B face each
+other and C stays open (config 3, two fingers, small parts: the thesis's #START2).
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ import numpy.typing as npt
 
 from cell.grasp.settings import GraspSettings, GripperGeometry
 from drivers.devices.interfaces import FingerConfig
-from drivers.galil.io_map import FINGER_ROTATION_DEG
+from drivers.galil.io_map import FINGER_ROTATION_DEG, FIXED_FINGER, TURNING_FINGERS
 from plans.model import Shape
 
 Vector = npt.NDArray[np.float64]
@@ -92,12 +92,13 @@ def finger_lines(
     c = np.asarray(centre, dtype=np.float64)
     theta = math.radians(FINGER_ROTATION_DEG[int(config)])
     offset = gripper.pair_offset_mm if config is FingerConfig.LONG else 0.0
-    # B comes from 180 - theta, C from 180 + theta (tool frame), both toward the axis.
-    b = FingerLine("B", c + offset * y, math.cos(theta) * x - math.sin(theta) * y)
-    c_finger = FingerLine("C", c - offset * y, math.cos(theta) * x + math.sin(theta) * y)
+    # The pair comes from 180 - theta and 180 + theta (tool frame), both toward the axis.
+    first, second = TURNING_FINGERS
+    a = FingerLine(first, c + offset * y, math.cos(theta) * x - math.sin(theta) * y)
+    b = FingerLine(second, c - offset * y, math.cos(theta) * x + math.sin(theta) * y)
     if FINGER_COUNT[config] == 2:
-        return (b, c_finger)
-    return (FingerLine("A", c.copy(), -x), b, c_finger)
+        return (a, b)
+    return (FingerLine(FIXED_FINGER, c.copy(), -x), a, b)
 
 
 def symmetry_period_deg(config: FingerConfig) -> float:

@@ -44,7 +44,7 @@ from cell.supervisor.motions import (
 from cell.supervisor.ports import CrossHole, Detection, NoGrasp, View
 from cell.vision.pinhole import inspection_pose
 from drivers.devices.interfaces import FingerConfig, Frame, GripperState, JointTarget, Pose
-from drivers.galil.io_map import FINGER_ROTATION_DEG
+from drivers.galil.io_map import FINGER_ROTATION_DEG, FINGERS, GRASP_FINGERS
 from drivers.rapid import irb140
 from plans.model import Operation, OperationKind, Part, Shape
 
@@ -586,7 +586,7 @@ class OperationCycle:
         the end of its course, so it stopped on a touch that did not last. The closing program
         stops each finger at its first touch and never drives it on; a light part that slid
         off that pad as the other fingers closed leaves it waiting there."""
-        used = range(len(state.tactile) - fingers, len(state.tactile))
+        used = [FINGERS.index(a) for a in GRASP_FINGERS[fingers]]
         course = self.ctx.settings.grasp.gripper.finger_course_mm
         return any(state.tactile[i] for i in used) and all(
             state.finger_positions_mm[i] < course for i in used if not state.tactile[i]

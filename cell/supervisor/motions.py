@@ -145,26 +145,27 @@ def tactile_centre(
 ) -> tuple[float, float, float] | None:
     """Where a round part sits between three pads, from where each finger stopped.
 
-    Tool frame, gripper axis at the origin: finger A pushes along -x, B along
-    (cos t, -sin t), C along (cos t, sin t) for the finger rotation t; a pad that travelled
-    `p` mm from home stands `pad_home_radius - p` from the axis. A disk touching all three
-    satisfies c . push_i - R = p_i - home for each: three equations for (cx, cy, R).
-    With two positions they are the facing fingers B and C (a pin between two pads): only
-    the offset along their closing line is known, c . push_B = (p_B - p_C) / 2.
+    Tool frame, gripper axis at the origin (`cell.grasp.fingers`): finger A pushes along
+    (cos t, -sin t), B along (cos t, sin t), the fixed finger C along -x, for the finger
+    rotation t; positions come in the order A, B, C. A pad that travelled `p` mm from home
+    stands `pad_home_radius - p` from the axis. A disk touching all three satisfies
+    c . push_i - R = p_i - home for each: three equations for (cx, cy, R). With two
+    positions they are the facing fingers A and B (a pin between two pads): only the offset
+    along their closing line is known, c . push_A = (p_A - p_B) / 2.
     Returns (cx, cy, R), or None without two or three contacts.
     """
     t = math.radians(rotation_deg)
     if len(positions_mm) == 2:
-        push_b = np.array([math.cos(t), -math.sin(t)])
-        if abs(float(push_b @ np.array([math.cos(t), math.sin(t)])) + 1.0) > 1e-6:
-            return None  # B and C do not face each other in this configuration
+        push_a = np.array([math.cos(t), -math.sin(t)])
+        if abs(float(push_a @ np.array([math.cos(t), math.sin(t)])) + 1.0) > 1e-6:
+            return None  # A and B do not face each other in this configuration
         along = (positions_mm[0] - positions_mm[1]) / 2
-        centre = push_b * along
+        centre = push_a * along
         radius = along - (positions_mm[0] - pad_home_radius_mm)
         return float(centre[0]), float(centre[1]), float(radius)
     if len(positions_mm) != 3:
         return None
-    pushes = np.array([[-1.0, 0.0], [math.cos(t), -math.sin(t)], [math.cos(t), math.sin(t)]])
+    pushes = np.array([[math.cos(t), -math.sin(t)], [math.cos(t), math.sin(t)], [-1.0, 0.0]])
     a = np.column_stack([pushes, -np.ones(3)])
     b = np.array(positions_mm, dtype=float) - pad_home_radius_mm
     try:

@@ -14,18 +14,22 @@ from drivers.devices.interfaces import ContactReport, FingerConfig, GripperState
 from drivers.devices.settings import GripperSettings
 from drivers.galil import record as qr
 from drivers.galil.errors import GalilError, GalilWaitTimeout
-from drivers.galil.io_map import FINGER_ROTATION_DEG, GRIPPER
+from drivers.galil.io_map import (
+    FINGER_ROTATION_DEG,
+    FINGERS,
+    FIXED_FINGER,
+    GRASP_FINGERS,
+    GRIPPER,
+)
 
 log = structlog.get_logger(__name__)
 
-FINGERS = ("A", "B", "C")
 ROTATION_AXIS = "D"
 TACTILE = {
     "A": GRIPPER.inputs["tactile_a"],
     "B": GRIPPER.inputs["tactile_b"],
     "C": GRIPPER.inputs["tactile_c"],
 }
-GRASP_FINGERS: dict[int, tuple[str, ...]] = {2: ("B", "C"), 3: ("A", "B", "C")}
 GRASP_LABELS = {2: "#START2", 3: "#START3"}
 
 
@@ -49,7 +53,7 @@ class GalilGripper(GalilDevice):
     async def initialise(self) -> None:
         """Halt whatever runs, make sure the program is there, home every axis (`#INIT`)."""
         await self.ensure_program()
-        finger = GRIPPER.axis("A")
+        finger = GRIPPER.axis(FIXED_FINGER)
         rotation = GRIPPER.axis(ROTATION_AXIS)
         travel_s = max(finger.travel / finger.max_speed, rotation.travel / rotation.max_speed)
         await self._run_program(
@@ -61,26 +65,23 @@ class GalilGripper(GalilDevice):
         config = FingerConfig(config)
         target_mm = self.finger_target_mm(opening_mm)
         rotation_deg = FINGER_ROTATION_DEG[int(config)]
-        two_fingers = finger_count(config) == 2
-        targets = {
-            "A": 0.0 if two_fingers else target_mm,
-            "B": target_mm,
-            "C": target_mm,
-        }
+        # A two-finger grasp leaves the other finger fully open (home).
+        used = GRASP_FINGERS[finger_count(config)]
+        targets = {a: target_mm if a in used else 0.0 for a in FINGERS}
         record = await self._client.record()
         finger_s = max(
             abs(targets[a] - _mm(record.axis(a).motor_position, a)) / GRIPPER.axis(a).max_speed
             for a in FINGERS
         )
         rot = GRIPPER.axis(ROTATION_AXIS)
-        rot_s = abs(rotation_deg - record.axis(ROTATION_AXIS).motor_position / rot.counts_per_unit)
+        rot_s = abs(rotation_deg - _mm(record.axis(ROTATION_AXIS).motor_position, ROTATION_AXIS))
         rot_s /= rot.max_speed
         await self._client.set_variables(
             {
                 "POSA": _counts(targets["A"], "A"),
                 "POSB": _counts(targets["B"], "B"),
                 "POSC": _counts(targets["C"], "C"),
-                "ROT": round(rotation_deg * rot.counts_per_unit),
+                "ROT": _counts(rotation_deg, ROTATION_AXIS),
             }
         )
         log.info(
@@ -98,7 +99,7 @@ class GalilGripper(GalilDevice):
         )
 
     async def grasp(self, fingers: int) -> ContactReport:
-        """Close 2 (B, C) or 3 fingers until each pad touches (`#START2` / `#START3`)."""
+        """Close 2 (A, B) or 3 fingers until each pad touches (`#START2` / `#START3`)."""
         if fingers not in GRASP_LABELS:
             raise ValueError(f"grasp takes 2 or 3 fingers, not {fingers}")
         used = GRASP_FINGERS[fingers]
@@ -162,7 +163,7 @@ class GalilGripper(GalilDevice):
 
     def finger_target_mm(self, opening_mm: float) -> float:
         """Finger position from home that leaves `opening_mm` between opposite pads."""
-        course = GRIPPER.axis("A").travel
+        course = GRIPPER.axis(FIXED_FINGER).travel
         widest = 2.0 * self.settings.pad_home_radius_mm
         narrowest = 2.0 * (self.settings.pad_home_radius_mm - course)
         if not narrowest <= opening_mm <= widest:
@@ -194,9 +195,12 @@ def nearest_config(rotation_deg: float, tolerance_deg: float) -> FingerConfig | 
 
 
 def _mm(counts: float, axis: str) -> float:
-    """Counts to mm (fingers) or degrees (rotation)."""
-    return counts / GRIPPER.axis(axis).counts_per_unit
+    """Counts to mm (fingers) or degrees (rotation) from home, positive away from it."""
+    spec = GRIPPER.axis(axis)
+    return spec.away_sign * counts / spec.counts_per_unit
 
 
 def _counts(mm: float, axis: str) -> int:
-    return round(mm * GRIPPER.axis(axis).counts_per_unit)
+    """mm (or degrees) from home to counts: an axis homed at its forward switch counts down."""
+    spec = GRIPPER.axis(axis)
+    return round(spec.away_sign * mm * spec.counts_per_unit)

@@ -53,18 +53,67 @@ class ControllerMap:
         raise KeyError(f"{self.name} has no axis {letter!r}")
 
 
-# Gripper: A is the finger fixed to the palm, B and C the two rotating fingers (all three
-# close along their 145 mm course, full course in 10 s), D turns B and C symmetrically about
-# the palm (0 deg: both beside each other, facing A; 90 deg: facing each other).
+# Gripper (Listing E.2 of the thesis, gripper_E2.dmc; data sheet: thesis Table 2.2).
+#
+# Fingers: one fixed to the palm, two that turn symmetrically about it (axis D), all three
+# closing along a 145 mm course in 10 s, at most 14.5 mm/s (Table 2.2). Which letter is
+# which the thesis never says; its program fixes it: the two-finger grasp #START2 closes A
+# and B and switches C off (MOC), and the disk and shaft pregrasps move A and B only, so A
+# and B are the turning pair, facing each other in configuration 3, and C the fixed finger.
+# A and B also close in opposite directions (#START2: JG -spd,spd), as a mirrored pair.
+#
+# Homing and closing (#INIT: JG spd,-spd,-spd,-spd, IF (_LFA=1);BG A, IF (_LRB=1);BG B...;
+# DP 0,0,0,0): A homes at its forward switch and closes toward negative counts; B, C at their
+# reverse switches and close toward positive counts (#START2/#START3: JG -spd,spd,spd). D
+# homes at its reverse switch (#INIT) and turns the pair from there.
+#
+# Scale: the thesis jogs every axis at spd=8000 counts/s; for the fingers that is their top
+# speed, 14.5 mm/s, so 8000/14.5 = 551.7 counts/mm and the course is 80000 counts. Its
+# pregrasps then close A by 18.1-29.0 mm and B by 18.1-23.6 mm from fully open (PA
+# -10000,13000; -16000,13000; -10000,10000): within the course and wider than every part.
+# The thesis gives no figure for D: it is taken as the same motor as the fingers, 8000
+# counts/s at FlexCell's 45 deg/s (90 deg in 2 s), i.e. 177.8 counts/deg, 16000 counts.
+JOG_COUNTS_PER_S = 8000.0
+"""The thesis's `spd`: every axis' jog speed, its top speed."""
+FINGER_SPEED = 14.5
+FINGER_COURSE = 145.0
+ROTATION_SPEED = 45.0
+
 GRIPPER = ControllerMap(
     name="gripper",
     axes=(
-        AxisSpec("A", "fixed finger", counts_per_unit=100.0, travel=145.0, max_speed=14.5),
-        AxisSpec("B", "rotating finger 1", counts_per_unit=100.0, travel=145.0, max_speed=14.5),
-        AxisSpec("C", "rotating finger 2", counts_per_unit=100.0, travel=145.0, max_speed=14.5),
-        AxisSpec("D", "finger rotation", counts_per_unit=100.0, travel=90.0, max_speed=45.0),
+        AxisSpec(
+            "A",
+            "turning finger 1",
+            counts_per_unit=JOG_COUNTS_PER_S / FINGER_SPEED,
+            travel=FINGER_COURSE,
+            max_speed=FINGER_SPEED,
+            home_switch="forward",
+        ),
+        AxisSpec(
+            "B",
+            "turning finger 2",
+            counts_per_unit=JOG_COUNTS_PER_S / FINGER_SPEED,
+            travel=FINGER_COURSE,
+            max_speed=FINGER_SPEED,
+        ),
+        AxisSpec(
+            "C",
+            "fixed finger",
+            counts_per_unit=JOG_COUNTS_PER_S / FINGER_SPEED,
+            travel=FINGER_COURSE,
+            max_speed=FINGER_SPEED,
+        ),
+        AxisSpec(
+            "D",
+            "finger rotation",
+            counts_per_unit=JOG_COUNTS_PER_S / ROTATION_SPEED,
+            travel=90.0,
+            max_speed=ROTATION_SPEED,
+        ),
     ),
-    # Tactile pads: digital inputs, active low (read 0 while the pad is pressed).
+    # Tactile pads: digital inputs, active low (read 0 while the pad is pressed); #START2 and
+    # #START3 stop finger A on input 1, B on 2, C on 3.
     inputs={"tactile_a": 1, "tactile_b": 2, "tactile_c": 3},
     outputs={
         "init_done": 1,
@@ -75,7 +124,17 @@ GRIPPER = ControllerMap(
     },
 )
 
-# Finger rotation (axis D, degrees) for each finger configuration of CELL_REFERENCE.
+FINGERS = ("A", "B", "C")
+TURNING_FINGERS = ("A", "B")
+"""The pair axis D turns: A to 180 - D deg, B to 180 + D deg about the palm from C's side."""
+FIXED_FINGER = "C"
+GRASP_FINGERS: dict[int, tuple[str, ...]] = {2: TURNING_FINGERS, 3: FINGERS}
+"""The fingers a grasp closes: #START2 the pair (facing each other, configuration 3), #START3
+all three."""
+
+# Finger rotation (axis D, degrees) for each finger configuration of CELL_REFERENCE:
+# 0 the pair side by side facing C (long parts), 60 the three pads 120 deg apart (round
+# parts), 90 the pair facing each other (two fingers, small parts). The thesis gives no angles.
 FINGER_ROTATION_DEG: dict[int, float] = {1: 0.0, 2: 60.0, 3: 90.0}
 
 # Fixture: A and C are the two pairs of self-centring jaws (50 mm run each, full travel in

@@ -1,10 +1,12 @@
 """A kinematic stand-in for the physics: ideal servos, limit switches, contact inputs.
 
 Each fitted axis follows its set-point exactly while the servo is on and stays where it
-is while off. Limit switches trip at 0 (reverse, home) and at the axis' travel
-(forward); hard stops `overtravel` counts beyond them keep a runaway bounded. A `Contact`
-is something an axis runs into (a part between the fingers, the part in the jaws): the
-axis cannot pass it, and the contact's input reads 0 (active low) while it touches.
+is while off. Limit switches trip at 0 (home) and at the axis' travel, signed: an axis
+homed at its reverse switch has a positive travel (forward switch there), one homed at its
+forward switch a negative one (reverse switch there). Hard stops `overtravel` counts beyond
+the switches keep a runaway bounded. A `Contact` is something an axis runs into (a part
+between the fingers, the part in the jaws): the axis cannot pass it, and the contact's
+input reads 0 (active low) while it touches.
 Used by the emulator's tests and by `flexcell`'s driver tests when PyBullet is not needed.
 """
 
@@ -62,10 +64,11 @@ class KinematicPlant:
     ) -> KinematicPlant:
         """A plant with the axes and travels of `drivers.galil.io_map` (GRIPPER, FIXTURE).
 
-        The hard stops sit 5 mm (or degrees) beyond the switches, room for an axis to brake.
+        Each axis homes at the switch the table names. The hard stops sit 5 mm (or degrees)
+        beyond the switches, room for an axis to brake.
         """
         overtravel = {a.letter: 5.0 * a.counts_per_unit for a in wiring.axes}
-        travel = {a.letter: float(a.travel_counts) for a in wiring.axes}
+        travel = {a.letter: float(a.away_sign * a.travel_counts) for a in wiring.axes}
         return cls(travel, start, contacts, overtravel=overtravel)
 
     @property
@@ -84,10 +87,10 @@ class KinematicPlant:
         return self._positions[axis]
 
     def forward_limit(self, axis: str) -> bool:
-        return self._positions[axis] >= self.travel[axis]
+        return self._positions[axis] >= max(0.0, self.travel[axis])
 
     def reverse_limit(self, axis: str) -> bool:
-        return self._positions[axis] <= 0.0
+        return self._positions[axis] <= min(0.0, self.travel[axis])
 
     def digital_input(self, n: int) -> int:
         for contact in self.contacts:
@@ -104,7 +107,8 @@ class KinematicPlant:
             if not self._servo[axis]:
                 continue
             beyond = self.overtravel[axis]
-            goal = min(max(self._set_points[axis], -beyond), travel + beyond)
+            low, high = min(0.0, travel) - beyond, max(0.0, travel) + beyond
+            goal = min(max(self._set_points[axis], low), high)
             here = self._positions[axis]
             for contact in self.contacts:
                 if contact.axis != axis:

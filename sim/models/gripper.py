@@ -1,18 +1,20 @@
 """The three-finger flexible gripper on the IRB 140's flange, with its camera and light.
 
-Tool frame = flange frame (tool0): z out of the flange. Finger A's closing line lies along
-tool +x; fingers B and C sit opposite A at D = 0 and turn symmetrically about the tool z
-axis with axis D (B to 180 - D deg, C to 180 + D deg), so D = 60 spaces the three fingers
-120 deg apart and D = 90 makes B and C face each other. Every finger closes radially
-toward the tool z axis, so every configuration is self-centring on it. (The real B and C
-sit side by side at D = 0; here they share one closing line - see the README, "The emulated cell".)
+Tool frame = flange frame (tool0): z out of the flange. The fixed finger's (C's) closing
+line lies along tool +x; the turning pair (A and B, `drivers.galil.io_map.TURNING_FINGERS`)
+sits opposite it at D = 0 and turns symmetrically about the tool z axis with axis D (A to
+180 - D deg, B to 180 + D deg), so D = 60 spaces the three fingers 120 deg apart and D = 90
+makes A and B face each other. Every finger closes radially toward the tool z axis, so every
+configuration is self-centring on it. A finger's slide joint reads mm from home (0, fully
+open); the encoder's sign is the servo's (`sim.servo`). (The real pair sits side by side at
+D = 0; here it shares one closing line - see the README, "The emulated cell".)
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from drivers.galil.io_map import GRIPPER
+from drivers.galil.io_map import FINGERS, FIXED_FINGER, GRIPPER, TURNING_FINGERS
 from sim.models.urdf import Box, Cylinder, Joint, Link, Rgba, Robot
 
 FINGER_RGBA: Rgba = (0.25, 0.25, 0.28, 1.0)
@@ -33,7 +35,7 @@ class GripperGeometry:
     """TCP (flange) to the gripper centre point, along tool z (CELL_REFERENCE)."""
     open_radius: float = 147.0
     """Pad surface to tool z axis at finger position 0 (home, fully open)."""
-    course: float = GRIPPER.axis("A").travel
+    course: float = GRIPPER.axis(FIXED_FINGER).travel
     overtravel: float = 1.5
     """Mechanical travel beyond the forward limit switch (the switch trips at `course`)."""
     rotation_overtravel: float = 1.0
@@ -70,10 +72,6 @@ class GripperGeometry:
         return self.open_radius - position_mm
 
 
-FINGERS = ("A", "B", "C")
-"""Finger link name suffixes, in gripper axis order."""
-
-
 def _finger_links(g: GripperGeometry, finger: str) -> tuple[Link, Link]:
     """The finger (body) and its pad, in a frame whose x points radially outward.
 
@@ -104,10 +102,10 @@ def add_gripper(robot: Robot, parent: str, g: GripperGeometry) -> None:
         Cylinder(g.palm_radius, g.palm_length, xyz_mm=(0.0, 0.0, g.palm_length / 2)), PALM_RGBA
     )
     robot.add(palm, Joint("flange_palm", "fixed", parent, "palm"))
-    speed = GRIPPER.axis("A").max_speed
+    speed = GRIPPER.axis(FIXED_FINGER).max_speed
     rotation = GRIPPER.axis("D")
     for finger in FINGERS:
-        if finger == "A":
+        if finger == FIXED_FINGER:
             carrier = "palm"
         else:
             carrier = f"carrier_{finger}"
@@ -129,7 +127,7 @@ def add_gripper(robot: Robot, parent: str, g: GripperGeometry) -> None:
                     "palm",
                     carrier,
                     rpy_deg=(0.0, 0.0, 180.0),
-                    axis=(0.0, 0.0, -1.0 if finger == "B" else 1.0),
+                    axis=(0.0, 0.0, -1.0 if finger == TURNING_FINGERS[0] else 1.0),
                     lower=0.0,
                     upper=rotation.travel + g.rotation_overtravel + 0.5,
                     effort=20.0,

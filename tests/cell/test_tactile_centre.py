@@ -12,9 +12,10 @@ HOME = 147.0
 
 
 def _travel(rotation_deg: float, centre: tuple[float, float], radius: float) -> list[float]:
-    """How far each finger (A, B, C) travels from home to touch a round part."""
+    """How far each finger (A, B, C) travels from home to touch a round part: A and B the
+    turning pair, C the fixed finger (`drivers.galil.io_map`)."""
     t = math.radians(rotation_deg)
-    pushes = [(-1.0, 0.0), (math.cos(t), -math.sin(t)), (math.cos(t), math.sin(t))]
+    pushes = [(math.cos(t), -math.sin(t)), (math.cos(t), math.sin(t)), (-1.0, 0.0)]
     return [HOME - radius + centre[0] * px + centre[1] * py for px, py in pushes]
 
 
@@ -25,9 +26,9 @@ def test_three_pads_give_the_disk_centre_and_radius(rotation: float) -> None:
 
 
 def test_two_facing_pads_give_the_offset_along_their_line() -> None:
-    # Configuration 3: B and C face each other across tool y; a pin 1.8 mm toward B's side.
-    _, b, c = _travel(90.0, (0.0, 1.8), 2.25)
-    cx, cy, radius = tactile_centre(90.0, (b, c), HOME) or (math.nan,) * 3
+    # Configuration 3: A and B face each other across tool y; a pin 1.8 mm toward A's side.
+    a, b, _ = _travel(90.0, (0.0, 1.8), 2.25)
+    cx, cy, radius = tactile_centre(90.0, (a, b), HOME) or (math.nan,) * 3
     assert (cx, cy, radius) == pytest.approx((0.0, 1.8, 2.25), abs=1e-9)
 
 

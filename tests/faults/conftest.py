@@ -69,7 +69,7 @@ async def rapid_proxy(rapid_server: RapidServer, make_proxy: ProxyFactory) -> Fa
 @pytest.fixture
 async def emulated_gripper() -> AsyncIterator[EmulatedGalil]:
     """The gripper's DMC-21x3 emulated on a kinematic plant, its fingers part-way open."""
-    plant = KinematicPlant.for_controller(GRIPPER, start={"A": 3000, "B": 3000, "C": 3000})
+    plant = KinematicPlant.for_controller(GRIPPER, start={"A": -3000, "B": 3000, "C": 3000})
     emulated = EmulatedGalil(plant, name="gripper")
     await emulated.start()
     yield emulated

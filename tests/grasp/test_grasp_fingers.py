@@ -68,14 +68,16 @@ def test_circular_configuration_spaces_the_pads_120_deg() -> None:
 
 def test_small_configuration_opposes_two_pads() -> None:
     lines = finger_lines(FingerConfig.SMALL, 30.0, (0.0, 0.0, 0.0), GRIPPER)
-    assert [ln.name for ln in lines] == ["B", "C"]
+    # The turning pair, as the thesis's #START2 closes it.
+    assert [ln.name for ln in lines] == ["A", "B"]
     assert np.allclose(lines[0].push, -lines[1].push)
 
 
-def test_long_configuration_puts_b_and_c_side_by_side_facing_a() -> None:
-    a, b, c = finger_lines(FingerConfig.LONG, 0.0, (0.0, 0.0, 0.0), GRIPPER)
-    assert np.allclose(b.push, -a.push) and np.allclose(c.push, -a.push)
-    assert math.isclose(float(np.linalg.norm(b.origin - c.origin)), 2 * GRIPPER.pair_offset_mm)
+def test_long_configuration_puts_a_and_b_side_by_side_facing_c() -> None:
+    c, a, b = finger_lines(FingerConfig.LONG, 0.0, (0.0, 0.0, 0.0), GRIPPER)
+    assert (c.name, a.name, b.name) == ("C", "A", "B")
+    assert np.allclose(a.push, -c.push) and np.allclose(b.push, -c.push)
+    assert math.isclose(float(np.linalg.norm(a.origin - b.origin)), 2 * GRIPPER.pair_offset_mm)
 
 
 def test_course_limits_both_ways() -> None:

@@ -16,6 +16,7 @@ from drivers.devices.galil_fixture import GalilFixture
 from drivers.devices.galil_gripper import GalilGripper
 from drivers.devices.interfaces import JointTarget, Pose
 from drivers.devices.settings import FixtureSettings, GripperSettings
+from drivers.galil.io_map import GRIPPER
 from drivers.rapid import irb140
 from drivers.rapid.settings import ArmSettings, RapidSettings
 from plans.layout import load_layout
@@ -27,6 +28,13 @@ from sim.settings import PortSettings, SimSettings
 
 M = npt.NDArray[np.float64]
 GRIP_Z = 131.0
+
+
+def gripper_counts(axis: str, units: float) -> float:
+    """A gripper axis `units` mm (deg) from home, in its encoder counts (finger A counts
+    down from its forward switch: `drivers.galil.io_map`)."""
+    spec = GRIPPER.axis(axis)
+    return spec.away_sign * units * spec.counts_per_unit
 
 
 def make_engine(scenario: Scenario | None, seed: int = 1) -> SimEngine:

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from simcell_helpers import gripper_counts
 
 from drivers.galil.io_map import FIXTURE, GRIPPER
 from drivers.rapid import irb140
@@ -54,7 +55,8 @@ async def test_finger_full_course_takes_ten_seconds(empty_engine: SimEngine) -> 
     start = empty_engine.gripper.finger_mm("A")
     course = GRIPPER.axis("A")
     controller.execute(f"SH A;SP {course.max_speed_counts};AC 1000000;DC 1000000")
-    controller.execute(f"PA {course.travel_counts - round(start * 100)};BG A")
+    # Finger A closes toward negative counts, from its forward switch (0, fully open).
+    controller.execute(f"PA {round(gripper_counts('A', course.travel))};BG A")
     elapsed = await _until(
         empty_engine,
         lambda: empty_engine.gripper.finger_mm("A") >= course.travel - 0.01,

@@ -6,13 +6,15 @@ import asyncio
 
 import numpy as np
 import pytest
+from simcell_helpers import gripper_counts
 
+from drivers.galil.io_map import GRIPPER
 from drivers.rapid.irb140 import quat_from_matrix
 from sim.assembly_geometry import guide_lateral_tolerance
 from sim.engine import SimEngine
 from sim.truth import GroundTruth
 
-FULL = 14500.0
+COURSE = GRIPPER.axis("A").travel
 
 
 async def _arm_to(engine: SimEngine, position: np.ndarray, rotation: np.ndarray) -> None:
@@ -46,12 +48,12 @@ async def grasp_shaft(e: SimEngine) -> tuple[np.ndarray, np.ndarray]:
     grip = s[:3, 3] + s[:3, 2] * 60.0 + np.array([0.0, 0.0, 2.0])
     rot = _down(s[:3, 2])
     for axis in "ABC":
-        e.gripper.command(axis, 12000, True)
+        e.gripper.command(axis, gripper_counts(axis, 120.0), True)
     await _arm_to(e, grip + np.array([0, 0, 131.0 + 80.0]), rot)
     await e.run_for(8.0)
     await _arm_to(e, grip + np.array([0, 0, 131.0]), rot)
     for axis in "ABC":
-        e.gripper.command(axis, FULL, True)
+        e.gripper.command(axis, gripper_counts(axis, COURSE), True)
     return grip, rot
 
 
@@ -77,8 +79,11 @@ async def test_closed_gripper_lifts_the_shaft_and_drops_it_when_released(
 async def test_closing_on_air_trips_no_tactile_input(empty_engine: SimEngine) -> None:
     e = empty_engine
     for axis in "ABC":
-        e.gripper.command(axis, FULL + 500, True)
-    assert await _step_until(e, lambda: all(e.gripper.forward_limit(a) for a in "ABC"), 15.0)
+        e.gripper.command(axis, gripper_counts(axis, COURSE + 5.0), True)
+    # Every finger at the end of its course: A on its reverse switch, B and C forward.
+    g = e.gripper
+    ends = ((g.reverse_limit, "A"), (g.forward_limit, "B"), (g.forward_limit, "C"))
+    assert await _step_until(e, lambda: all(limit(a) for limit, a in ends), 15.0)
     await e.run_for(0.5)
     assert [e.gripper.digital_input(n) for n in (1, 2, 3)] == [1, 1, 1]
     assert e.gripper.held_part is None

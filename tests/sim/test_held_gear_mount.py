@@ -15,7 +15,7 @@ from collections.abc import Callable
 import numpy as np
 import numpy.typing as npt
 import pytest
-from simcell_helpers import frame, grasp_flange, shifted, tool_down
+from simcell_helpers import frame, grasp_flange, gripper_counts, shifted, tool_down
 
 from drivers.rapid.irb140 import quat_from_matrix
 from sim import assembly_geometry as ag
@@ -25,9 +25,9 @@ from sim.truth import GroundTruth
 M = npt.NDArray[np.float64]
 
 SHAFT_AT = (300.0, -250.0)
-CIRCULAR_COUNTS = 6000
+CIRCULAR_DEG = 60.0
 """Axis D at 60 deg: the fingers 120 deg apart around a disk."""
-OPEN_COUNTS = 11450
+OPEN_MM = 114.5
 """Pads 32.5 mm from the axis: 20 mm wider than the small gear."""
 
 
@@ -64,9 +64,9 @@ async def _grasp_small_gear(e: SimEngine) -> None:
     g = w.dims.small_gear
     w.add_part("small_gear", "small_gear", (450.0, 0.0, g.height + 0.5), (0.0, 1.0, 0.0, 0.0))
     await e.run_for(0.5)
-    e.gripper.command("D", CIRCULAR_COUNTS, True)
+    e.gripper.command("D", gripper_counts("D", CIRCULAR_DEG), True)
     for axis in "ABC":
-        e.gripper.command(axis, OPEN_COUNTS, True)
+        e.gripper.command(axis, gripper_counts(axis, OPEN_MM), True)
     await e.run_for(4.0)
     m = truth.part_matrix("small_gear")
     lower = m[:3, 3] + m[:3, 2] * g.height
@@ -74,7 +74,7 @@ async def _grasp_small_gear(e: SimEngine) -> None:
     await _arm_to(e, shifted(grip, (0.0, 0.0, 100.0)))
     await _arm_to(e, grip)
     for axis in "ABC":
-        e.gripper.command(axis, 14500, True)
+        e.gripper.command(axis, gripper_counts(axis, w.gripper_geometry.course), True)
     assert await _step_until(e, lambda: e.gripper.held_part == "small_gear", 12.0)
     assert await _step_until(e, lambda: all(e.gripper.pad_pressed(a) for a in "ABC"), 5.0)
     for axis in "ABC":

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from simcell_helpers import GRIP_Z, frame, make_engine, rotation_onto, tool_down
+from simcell_helpers import GRIP_Z, frame, gripper_counts, make_engine, rotation_onto, tool_down
 from test_fixture_squares import clamp_leaning_shaft
 from test_grasp import _arm_to
 
@@ -25,7 +25,7 @@ more than the holder's bore let the pin lean (test_pin_holder_and_hole.HOLDER_LE
 PUSHED_DEG = 0.5
 """The first pad pushed the pin over in the bore by at least this before the second came."""
 FIRST_PAD_AHEAD_MM = 8.0
-"""Finger C starts this much further closed than B, so it touches the pin alone first."""
+"""Finger B starts this much further closed than A, so it touches the pin alone first."""
 FINGERTIP_DOWN_MM = 9.0
 """Fingertips this far down the pin from its top, as the planned grasp puts them."""
 AIM_DEG = 1.4
@@ -57,7 +57,7 @@ async def _close_stopping_at_touch(e: SimEngine, axes: tuple[str, ...], sim_s: f
     lean = 0.0
     end = e.now + sim_s
     for axis in axes:
-        e.gripper.command(axis, GRIPPER.axis(axis).travel_counts + 100, True)
+        e.gripper.command(axis, gripper_counts(axis, GRIPPER.axis(axis).travel + 0.2), True)
     while e.now < end and e.gripper.held_part is None:
         for axis in axes:
             pad = GRIPPER.inputs[f"tactile_{axis.lower()}"]
@@ -71,22 +71,22 @@ async def _close_stopping_at_touch(e: SimEngine, axes: tuple[str, ...], sim_s: f
 
 
 async def _grasp_pin(e: SimEngine) -> tuple[np.ndarray, np.ndarray, float]:
-    """Fingers B and C (configuration 3) closed on the pin in its holder, C first; the grip
-    point, the tool's rotation and the pin's largest lean before B touched it."""
+    """Fingers A and B (configuration 3) closed on the pin in its holder, B first; the grip
+    point, the tool's rotation and the pin's largest lean before A touched it."""
     w = e.world
     pin = w.part_matrix("pin")
     top = pin[:3, 3] + pin[:3, 2] * w.dims.pin.length / 2 * np.sign(pin[2, 2])
     down = FINGERTIP_DOWN_MM - w.gripper_geometry.fingertip_beyond_centre
     grip = top - np.array([0.0, 0.0, down])
     rot = tool_down(0.0)
-    e.gripper.command("D", FINGER_ROTATION_DEG[3] * GRIPPER.axis("D").counts_per_unit, True)
+    e.gripper.command("D", gripper_counts("D", FINGER_ROTATION_DEG[3]), True)
     open_mm = w.gripper_geometry.open_radius - (w.dims.pin.diameter / 2 + 7.0)
-    e.gripper.command("B", open_mm * 100.0, True)
-    e.gripper.command("C", (open_mm + FIRST_PAD_AHEAD_MM) * 100.0, True)
+    e.gripper.command("A", gripper_counts("A", open_mm), True)
+    e.gripper.command("B", gripper_counts("B", open_mm + FIRST_PAD_AHEAD_MM), True)
     await _arm_to(e, grip + np.array([0.0, 0.0, GRIP_Z + 60.0]), rot)
     await e.run_for(11.0)  # the fingers' preshape at 14.5 mm/s
     await _arm_to(e, grip + np.array([0.0, 0.0, GRIP_Z]), rot)
-    lean = await _close_stopping_at_touch(e, ("B", "C"), 3.0)
+    lean = await _close_stopping_at_touch(e, ("A", "B"), 3.0)
     assert e.gripper.held_part == "pin"
     await e.run_for(0.3)
     await _arm_to(e, grip + np.array([0.0, 0.0, GRIP_Z + 100.0]), rot)
@@ -102,7 +102,7 @@ async def test_the_pads_square_a_pin_the_first_of_them_leaned_in_its_bore() -> N
         squared: list[tuple[float, float]] = []
 
         def leans() -> None:
-            """(toward a pad, along the pads) in degrees: B and C close along tool y."""
+            """(toward a pad, along the pads) in degrees: A and B close along tool y."""
             if e.gripper.held_part == "pin" and not squared:
                 axis = w.flange_matrix()[:3, :3].T @ w.part_matrix("pin")[:3, 2]
                 squared.append(

@@ -108,7 +108,7 @@ def test_interrogating_a_command_that_acts_reads_but_is_not_repeated() -> None:
 
 @pytest.fixture
 async def emulated_client() -> AsyncIterator[GalilClient]:
-    plant = KinematicPlant.for_controller(GRIPPER, start={"A": 3000, "B": 3000, "C": 3000})
+    plant = KinematicPlant.for_controller(GRIPPER, start={"A": -3000, "B": 3000, "C": 3000})
     async with EmulatedGalil(plant, name="gripper") as emulated:
         client = GalilClient("127.0.0.1", emulated.port, name="gripper", settings=FAST)
         async with client:

@@ -13,8 +13,15 @@ from drivers.devices.galil_gripper import GalilGripper, GraspFailed
 from drivers.devices.interfaces import FingerConfig, Fixture, Gripper
 from drivers.devices.settings import FixtureSettings, GripperSettings
 from drivers.galil.errors import GalilWaitTimeout
+from drivers.galil.io_map import GRIPPER
 
 HOME_RADIUS_MM = 147.0
+
+
+def _counts(axis: str, mm: float) -> int:
+    """The programs' encoder counts for a finger `mm` from home (A counts down)."""
+    spec = GRIPPER.axis(axis)
+    return round(spec.away_sign * mm * spec.counts_per_unit)
 
 
 def _gripper_hooks(dmc: FakeDmc, part_mm: float | None) -> None:
@@ -39,11 +46,12 @@ def _gripper_hooks(dmc: FakeDmc, part_mm: float | None) -> None:
             size = part_mm
             if size is None:
                 for axis in fingers:
-                    d.positions[axis] = 14500  # closed on air, waiting for contact forever
+                    # Closed on air, waiting for contact forever.
+                    d.positions[axis] = _counts(axis, GRIPPER.axis(axis).travel)
                 await asyncio.Event().wait()
                 return
             for axis, n in zip(fingers, inputs, strict=True):
-                d.positions[axis] = round((HOME_RADIUS_MM - size / 2) * 100)
+                d.positions[axis] = _counts(axis, HOME_RADIUS_MM - size / 2)
                 d.inputs[n] = 0
             await d.message("GRASP DONE")
             d.outputs[5] = 1
@@ -61,7 +69,7 @@ def _gripper_hooks(dmc: FakeDmc, part_mm: float | None) -> None:
         {
             "#INIT": init,
             "#PREGRSP": pregrasp,
-            "#START2": grasp("BC", (2, 3)),
+            "#START2": grasp("AB", (1, 2)),
             "#START3": grasp("ABC", (1, 2, 3)),
             "#MOEN": moen,
         }
@@ -92,12 +100,15 @@ async def test_initialise_halts_downloads_and_runs_init(
     assert peer.outputs[1] == 1
 
 
+# 551.7 counts/mm (A counting down from its forward switch), 177.8 counts/deg: 65 mm between
+# the pads is 114.5 mm from home, 80 mm is 107 mm, 24.5 mm is 134.75 mm; 60 deg, 90 deg.
+# Two fingers (configuration 3) close the turning pair A and B; C stays home.
 @pytest.mark.parametrize(
     ("config", "opening", "expected"),
     [
-        (FingerConfig.CIRCULAR, 65.0, {"POSA": 11450, "POSB": 11450, "POSC": 11450, "ROT": 6000}),
-        (FingerConfig.LONG, 80.0, {"POSA": 10700, "POSB": 10700, "POSC": 10700, "ROT": 0}),
-        (FingerConfig.SMALL, 24.5, {"POSA": 0, "POSB": 13475, "POSC": 13475, "ROT": 9000}),
+        (FingerConfig.CIRCULAR, 65.0, {"POSA": -63172, "POSB": 63172, "POSC": 63172, "ROT": 10667}),
+        (FingerConfig.LONG, 80.0, {"POSA": -59034, "POSB": 59034, "POSC": 59034, "ROT": 0}),
+        (FingerConfig.SMALL, 24.5, {"POSA": -74345, "POSB": 74345, "POSC": 0, "ROT": 16000}),
     ],
 )
 async def test_preshape_sets_host_variables_from_opening(
@@ -129,18 +140,20 @@ async def test_grasp_reports_contacts_and_positions(gripper: GalilGripper, peer:
     await gripper.preshape(FingerConfig.CIRCULAR, 65.0)
     report = await gripper.grasp(3)
     assert report.fingers == 3 and report.contacts == (True, True, True) and report.holding
-    assert report.finger_positions_mm == pytest.approx((124.5, 124.5, 124.5))
+    # To the nearest count (1/551.7 mm).
+    assert report.finger_positions_mm == pytest.approx((124.5, 124.5, 124.5), abs=0.002)
     assert peer.outputs[5] == 1
     state = await gripper.state()
     assert state.tactile == (True, True, True)
 
 
-async def test_two_finger_grasp_uses_b_and_c(gripper: GalilGripper, peer: FakeDmc) -> None:
+async def test_two_finger_grasp_uses_a_and_b(gripper: GalilGripper, peer: FakeDmc) -> None:
     await gripper.preshape(FingerConfig.SMALL, 65.0)
     report = await gripper.grasp(2)
     assert report.contacts == (True, True) and len(report.finger_positions_mm) == 2
+    assert report.finger_positions_mm == pytest.approx((124.5, 124.5), abs=0.01)
     assert "XQ #START2" in peer.received
-    assert peer.inputs.get(1, 1) == 1
+    assert peer.inputs.get(3, 1) == 1
 
 
 async def test_grasp_on_air_stops_and_names_fingers(peer: FakeDmc) -> None:
@@ -149,7 +162,7 @@ async def test_grasp_on_air_stops_and_names_fingers(peer: FakeDmc) -> None:
     device = GalilGripper(settings)
     await device.connect()
     try:
-        peer.positions.update(A=14400, B=14400, C=14400)
+        peer.positions.update({a: _counts(a, 144.0) for a in "ABC"})
         with pytest.raises(GraspFailed) as caught:
             await device.grasp(3)
         assert caught.value.without_contact == ("A", "B", "C")
@@ -184,7 +197,8 @@ async def test_pregrasp_timeout_halts_the_program(peer: FakeDmc) -> None:
     device = GalilGripper(GripperSettings(port=peer.port, client=FAST, timeout_margin_s=0.1))
     await device.connect()
     try:
-        peer.positions.update(A=11450, B=11450, C=11450, D=6000)  # no travel: margin only
+        # At the preshape already (114.5 mm, 60 deg): no travel, margin only.
+        peer.positions.update({a: _counts(a, 114.5) for a in "ABC"}, D=10667)
         with pytest.raises(GalilWaitTimeout, match="output 4 to read 1 while running #PREGRSP"):
             await device.preshape(FingerConfig.CIRCULAR, 65.0)
         assert "HX" in peer.received and not peer.running
@@ -285,14 +299,14 @@ async def test_stuck_program_with_every_pad_touching_is_not_a_missed_grasp(
     peer: FakeDmc,
 ) -> None:
     async def stuck(d: FakeDmc) -> None:
-        d.inputs.update({2: 0, 3: 0})
+        d.inputs.update({1: 0, 2: 0})
         await asyncio.Event().wait()
 
     peer.hooks["#START2"] = stuck
     device = GalilGripper(GripperSettings(port=peer.port, client=FAST, timeout_margin_s=0.1))
     await device.connect()
     try:
-        peer.positions.update(B=14500, C=14500)
+        peer.positions.update({a: _counts(a, GRIPPER.axis(a).travel) for a in "AB"})
         with pytest.raises(GalilWaitTimeout, match="#START2"):
             await device.grasp(2)
     finally:

@@ -20,7 +20,16 @@ from sim.galil.kinematic_plant import Contact, KinematicPlant
 from sim.galil.program import Program
 from sim.galil.standalone import EmulatedGalil
 
-PART_AT = 12000
+PART_MM = 120.0
+"""Where the part stops each finger, mm from home."""
+
+
+def _counts(axis: str, units: float) -> float:
+    """mm (degrees) from home in the encoder frame of the cell's wiring."""
+    spec = GRIPPER.axis(axis)
+    return spec.away_sign * units * spec.counts_per_unit
+
+
 """Counts at which each finger meets the part (a 54 mm part: 147 - 27 = 120 mm)."""
 
 
@@ -33,10 +42,12 @@ async def _emulator(plant: KinematicPlant) -> AsyncIterator[EmulatedGalil]:
 
 @pytest.fixture
 async def gripper_with_part() -> AsyncIterator[GalilGripper]:
-    contacts = [Contact(a, PART_AT, 1, n) for a, n in (("A", 1), ("B", 2), ("C", 3))]
-    plant = KinematicPlant.for_controller(
-        GRIPPER, start={"A": 3000, "B": 5000, "C": 800, "D": 2000}, contacts=contacts
-    )
+    contacts = [
+        Contact(a, _counts(a, PART_MM), GRIPPER.axis(a).away_sign, n)
+        for a, n in (("A", 1), ("B", 2), ("C", 3))
+    ]
+    start = {a: _counts(a, mm) for a, mm in (("A", 30.0), ("B", 50.0), ("C", 8.0), ("D", 20.0))}
+    plant = KinematicPlant.for_controller(GRIPPER, start=start, contacts=contacts)
     async for emulated in _emulator(plant):
         device = GalilGripper(
             GripperSettings(port=emulated.port, client=FAST, timeout_margin_s=2.0)
@@ -82,7 +93,8 @@ async def test_grasp_on_air_in_the_emulator() -> None:
             await gripper.preshape(FingerConfig.SMALL, 100.0)
             with pytest.raises(GraspFailed) as caught:
                 await gripper.grasp(2)
-            assert caught.value.without_contact == ("B", "C")
+            # The turning pair, as the thesis's #START2 closes it.
+            assert caught.value.without_contact == ("A", "B")
         finally:
             await gripper.close()
 

@@ -14,6 +14,7 @@ import pybullet as p
 import pytest
 
 from cell.vision.geometry import look_at
+from drivers.galil.io_map import GRIPPER
 from sim.camera import SimCamera, camera_intrinsics
 from sim.cosim.scene import (
     PartState,
@@ -80,8 +81,10 @@ async def test_the_mirror_renders_the_worlds_frames(
     first = _mirrored(e, mirror)
     # The arm to POS1 while the fingers open and turn and the fixture's jaws open and turn.
     move = asyncio.ensure_future(e.arm.move_abs_joints(POS1))
-    e.gripper.command("A", 4000, True)
-    e.gripper.command("D", 6000, True)
+    # Finger A 40 mm closed (it counts down from its forward switch), D at 60 deg.
+    a, d = GRIPPER.axis("A"), GRIPPER.axis("D")
+    e.gripper.command("A", a.away_sign * 40.0 * a.counts_per_unit, True)
+    e.gripper.command("D", 60.0 * d.counts_per_unit, True)
     e.fixture.command("A", 20000, True)
     e.fixture.command("D", 9000, True)
     overview_before = _render(mirror.client, OVERVIEW)

@@ -40,12 +40,13 @@ def _run(rig: Rig, label: str, output: int, timeout_s: float) -> float:
 
 
 def _gripper(contacts: list[Contact] | None = None) -> Rig:
-    start = {"A": 5000.0, "B": 8000.0, "C": 0.0, "D": 2000.0}
+    # Encoder frame of the cell's wiring (io_map): A counts down from its forward switch.
+    start = {"A": -30000.0, "B": 40000.0, "C": 0.0, "D": 2000.0}
     rig = _rig("gripper", start, contacts or [])
     rig.ok("SB 5")
     took = _run(rig, "INIT", 1, 15.0)
-    # B is furthest from home: 8000 counts at 1450 counts/s.
-    assert took == pytest.approx(8000 / 1450, abs=0.2)
+    # B is furthest from home: 40000 counts at 8000 counts/s.
+    assert took == pytest.approx(40000 / FINGER_SPEED, abs=0.2)
     return rig
 
 
@@ -54,20 +55,25 @@ def test_gripper_init_homes_zeroes_and_sets_output_1() -> None:
     assert rig.texts() == ["Initialisation Done"]
     assert rig.ok("TP") == " 0, 0, 0, 0"
     assert rig.controller.output(5) == 0
-    assert all(rig.plant.reverse_limit(a) for a in "ABCD")
+    # Each on the switch the thesis homes it to, where the plant's travel starts: braked
+    # past it (v^2 / 2 DC: 40 counts for a finger, 400 for D), C already there.
+    assert rig.plant.forward_limit("A") and not rig.plant.reverse_limit("A")
+    assert all(rig.plant.reverse_limit(a) for a in "BCD")
+    braked = [rig.plant.position(a) for a in "ABCD"]
+    assert braked == pytest.approx([40.0, -40.0, 0.0, -400.0], abs=1.0)
     assert rig.ok("MG _MOA, _MOB, _MOC, _MOD") == " 1.0000 1.0000 1.0000 1.0000"
 
 
 def test_gripper_start3_stops_each_finger_at_contact() -> None:
     contacts = [
-        Contact("A", 6000.0, 1, input=1),
-        Contact("B", 6200.0, 1, input=2),
-        Contact("C", 5900.0, 1, input=3),
+        Contact("A", -30000.0, -1, input=1),
+        Contact("B", 31000.0, 1, input=2),
+        Contact("C", 29500.0, 1, input=3),
     ]
     rig = _gripper(contacts)
     took = _run(rig, "START3", 5, 12.0)
     # The last pad to touch (B), then the preload's SQZ counts at the same speed.
-    assert took == pytest.approx((6200 + rig.number("SQZ")) / 1450, abs=0.2)
+    assert took == pytest.approx((31000 + rig.number("SQZ")) / FINGER_SPEED, abs=0.2)
     assert rig.texts()[-1] == "GRASP DONE"
     for contact in contacts:
         assert rig.plant.position(contact.axis) == contact.position
@@ -79,38 +85,41 @@ def test_gripper_start3_stops_each_finger_at_contact() -> None:
 def test_gripper_closing_on_air_never_reports_a_grasp() -> None:
     rig = _gripper()
     rig.ok("XQ #START3")
-    rig.run(FINGER_TRAVEL / 1450 + 3.0)
+    rig.run(FINGER_TRAVEL / FINGER_SPEED + 3.0)
     assert rig.controller.output(5) == 0
     assert rig.controller.thread_running(0)
-    assert all(rig.plant.forward_limit(a) for a in "ABC")
+    # Every finger closed to the end of its course: A down to its reverse switch.
+    assert rig.plant.reverse_limit("A") and rig.plant.forward_limit("B")
+    assert rig.plant.forward_limit("C")
     assert rig.ok("MG _BGA, _BGB, _BGC") == " 0.0000 0.0000 0.0000"
     # The host gives up and releases.
     _run(rig, "MOEN", 6, 1.0)
     assert rig.texts()[-1] == "MOTORS OFF"
 
 
-def test_gripper_start2_uses_the_rotating_fingers() -> None:
-    contacts = [Contact("B", 4000.0, 1, input=2), Contact("C", 4100.0, 1, input=3)]
+def test_gripper_start2_closes_the_turning_pair() -> None:
+    contacts = [Contact("A", -20000.0, -1, input=1), Contact("B", 20500.0, 1, input=2)]
     rig = _gripper(contacts)
     _run(rig, "START2", 5, 10.0)
-    assert rig.plant.position("B") == 4000.0
-    assert rig.plant.position("C") == 4100.0
-    assert rig.number("_TPA") == 0.0
+    assert rig.plant.position("A") == -20000.0
+    assert rig.plant.position("B") == 20500.0
+    assert rig.number("_TPC") == 0.0
 
 
 @pytest.mark.parametrize(
-    ("label", "position", "text"),
+    ("label", "target", "text"),
     [
-        ("PRGRDIS", 11450, "SMALL DISK PREGRASP READY"),
-        ("PRGRDI2", 10600, "BIG DISK PREGRASP READY"),
-        ("PRGRDI3", 11700, "SHAFT PREGRASP READY"),
+        ("PRGRDIS", (-10000, 13000), "DISK PREGRASP READY"),
+        ("PRGRDI2", (-16000, 13000), "DISK PREGRASP READY"),
+        ("PRGRDI3", (-10000, 10000), "SHAFT PREGRASP READY"),
     ],
 )
-def test_gripper_fixed_pregrasps(label: str, position: int, text: str) -> None:
+def test_gripper_fixed_pregrasps(label: str, target: tuple[int, int], text: str) -> None:
     rig = _gripper()
     took = _run(rig, label, 4, 12.0)
-    assert took == pytest.approx(position / 1450, rel=0.02)
-    assert rig.ok("TP BC") == f" {position}, {position}"
+    assert took == pytest.approx(max(map(abs, target)) / FINGER_SPEED, abs=0.1)
+    # A negative value takes the place of the leading space.
+    assert rig.ok("TP AB") == f"{target[0]}, {target[1]}"
     assert rig.texts()[-1] == text
 
 
@@ -118,30 +127,31 @@ def test_gripper_full_course_takes_ten_seconds() -> None:
     # From home, the real #PREGRSP profile over the whole 145 mm course at 14.5 mm/s.
     rig = _rig("gripper", {"A": 0.0, "B": 0.0, "C": 0.0, "D": 0.0}, [])
     _run(rig, "INIT", 1, 1.0)
-    rig.ok(f"POSA={FINGER_TRAVEL};POSB={FINGER_TRAVEL};POSC={FINGER_TRAVEL};ROT=0")
+    rig.ok(f"POSA={-FINGER_TRAVEL};POSB={FINGER_TRAVEL};POSC={FINGER_TRAVEL};ROT=0")
     took = _run(rig, "PREGRSP", 4, 15.0)
     assert took == pytest.approx(FINGER_TRAVEL / FINGER_SPEED, rel=0.02)
     assert took == pytest.approx(10.0, rel=0.02)
-    assert [rig.plant.position(a) for a in "ABC"] == [FINGER_TRAVEL] * 3
+    assert [rig.plant.position(a) for a in "ABC"] == [-FINGER_TRAVEL, FINGER_TRAVEL, FINGER_TRAVEL]
 
 
 def test_gripper_general_pregrasp_from_host_variables() -> None:
     rig = _gripper()
-    rig.ok("POSA=3000;POSB=4000;POSC=5000;ROT=4500")
+    rig.ok("POSA=-3000;POSB=4000;POSC=5000;ROT=4500")
     _run(rig, "PREGRSP", 4, 10.0)
-    assert rig.ok("TP") == " 3000, 4000, 5000, 4500"
+    assert rig.ok("TP") == "-3000, 4000, 5000, 4500"
     assert rig.texts()[-1] == "PREGRASP READY"
 
 
 def test_gripper_pregrasp_leaves_a_finger_resting_on_its_home_switch() -> None:
-    # Finger A stays home in the two-finger configuration; a target a count short of its
-    # switch must not begin a move the controller refuses (error 22) and stop the label.
+    # Finger C stays home in the two-finger configuration; a target a count short of its
+    # switch (beyond A's forward switch, below C's reverse one) must not begin a move the
+    # controller refuses (error 22) and stop the label.
     rig = _rig("gripper", {"A": 0.0, "B": 0.0, "C": 0.0, "D": 0.0}, [])
     _run(rig, "INIT", 1, 1.0)
-    assert rig.plant.reverse_limit("A")
-    rig.ok("POSA=-1;POSB=4000;POSC=4000;ROT=9000")
+    assert rig.plant.forward_limit("A") and rig.plant.reverse_limit("C")
+    rig.ok(f"POSA=1;POSB=4000;POSC=-1;ROT={GRIPPER.axis('D').travel_counts}")
     _run(rig, "PREGRSP", 4, 10.0)
-    assert rig.ok("TP") == " 0, 4000, 4000, 9000"
+    assert rig.ok("TP") == " 0, 4000, 0, 16000"
 
 
 def _fixture() -> Rig:

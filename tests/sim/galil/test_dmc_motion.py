@@ -19,9 +19,10 @@ def _move_time(rig: Rig, axis: str) -> float:
 @pytest.mark.parametrize("dt", [0.001, 1 / 240])
 def test_finger_full_course_takes_ten_seconds(dt: float) -> None:
     finger = GRIPPER.axis("B")
-    rig = make_rig(start={"A": 0.0, "B": 0.0, "C": 0.0, "D": 0.0})
-    # The gripper program's profile: 1450 counts/s, AC 14500, DC 145000.
-    rig.ok(f"SP ,{finger.max_speed_counts};AC ,14500;DC ,145000;PA ,{finger.travel_counts}")
+    plant = KinematicPlant.for_controller(GRIPPER)
+    rig = Rig(plant, DmcController(plant, name="gripper"))
+    # The gripper program's profile: 8000 counts/s, AC 80000, DC 800000.
+    rig.ok(f"SP ,{finger.max_speed_counts};AC ,80000;DC ,800000;PA ,{finger.travel_counts}")
     rig.ok("BG B")
     took = rig.run_until(lambda: not rig.controller.axes["B"].moving, 60.0, dt=dt)
     assert took == pytest.approx(10.0, rel=0.02)

@@ -26,7 +26,8 @@ TIMEOUT = 10.0
 async def emulator() -> AsyncIterator[EmulatedGalil]:
     plant = KinematicPlant.for_controller(
         GRIPPER,
-        start={"A": 3000.0, "B": 3000.0, "C": 3000.0, "D": 1000.0},
+        # Part-way open in the cell's wiring: finger A counts down from its forward switch.
+        start={"A": -3000.0, "B": 3000.0, "C": 3000.0, "D": 1000.0},
         contacts=[],
     )
     async with EmulatedGalil(plant, name="gripper") as emulated:
@@ -96,7 +97,7 @@ async def test_download_upload_and_run_the_gripper_program(
     await client.wait_message("Initialisation Done", TIMEOUT, since=mark)
     await client.wait_output(1, timeout_s=TIMEOUT)
     assert await client.command("TP") == " 0, 0, 0, 0"
-    assert emulator.controller.time >= 3000 / 1450
+    assert emulator.controller.time >= 3000 / GRIPPER.axis("B").max_speed_counts
 
 
 async def test_a_grasp_through_the_wire(emulator: EmulatedGalil, client: GalilClient) -> None:
@@ -104,7 +105,9 @@ async def test_a_grasp_through_the_wire(emulator: EmulatedGalil, client: GalilCl
     await dmc_program.execute(client, "#INIT")
     await client.wait_output(1, timeout_s=TIMEOUT)
     emulator.plant.contacts.extend(
-        Contact(axis, 2000.0, 1, input=n) for n, axis in enumerate("ABC", start=1)
+        Contact(axis, sign * 2000.0, sign, input=n)
+        for n, axis in enumerate("ABC", start=1)
+        for sign in [GRIPPER.axis(axis).away_sign]
     )
     mark = client.message_mark
     await dmc_program.execute(client, "#START3")

@@ -3,31 +3,33 @@
 Both listings are downloaded through FlexCell's own download (`drivers.galil.program`:
 comments stripped, as GalilTools' download does, then `DL` over TCP to the emulator's
 server), with only the numeric labels renamed and the lines a real DMC-21x3 refuses fixed,
-each below with its reason. Every label then runs on a kinematic plant wired as the
-listings imply:
+each below with its reason. Every label then runs on a kinematic plant:
 
-- gripper: finger A homes at its forward limit and closes toward negative counts; B, C
-  and D home at their reverse limits (#INIT's `IF (_LFA=1);BG A;ENDIF`, `IF (_LRB=1)...`);
-  B and C close toward positive counts, D is jogged negative by #START3; the tactile pads
-  of A, B and C are inputs 1, 2 and 3 (#START2, #START3);
-- fixture: jaw A homes at its forward limit, C and D at their reverse limits (#INIT's
-  `JG spd,,-spd,-spd`); A clamps toward its forward limit (#FIXING's `JGA=70000`).
+- gripper: the cell's own wiring (`KinematicPlant.for_controller(GRIPPER)`, from
+  `drivers.galil.io_map`), which follows the listing: finger A homes at its forward limit
+  and closes toward negative counts; B, C and D home at their reverse limits (#INIT's
+  `IF (_LFA=1);BG A;ENDIF`, `IF (_LRB=1)...`); B and C close toward positive counts, D is
+  jogged negative by #START3; the tactile pads of A, B and C are inputs 1, 2 and 3. The same
+  listing on the emulated cell's PyBullet gripper: tests/sim/test_thesis_gripper.py;
+- fixture: wired as the listing implies: jaw A homes at its forward limit, C and D at their
+  reverse limits (#INIT's `JG spd,,-spd,-spd`); A clamps toward its forward limit
+  (#FIXING's `JGA=70000`).
 
-Where the listings say nothing, the rig assumes (and says so here):
+Where the listings say nothing, the rigs assume (and say so here):
 
-- the counts between each axis' two switches (TRAVEL below): enough for every move the
-  listings make from home (the gripper's largest pregrasp is 16000 counts, the fixture's
-  jaw opens 500000 counts, and again 500000 from where it clamped);
+- the fixture's counts between each axis' two switches (TRAVEL below): enough for every move
+  the listing makes from home (its jaw opens 500000 counts, and again 500000 from where it
+  clamped);
 - where a part stops a finger or a jaw (the contacts below), and that the fixture's jaw A
   has no tactile input (#FIXING watches only its position error);
-- hard stops 1000 (gripper) and 20000 (fixture) counts beyond the switches: room for an axis
-  to brake from the listings' jog speeds at the power-up DC of 256000 counts/s^2.
+- the fixture's hard stops 20000 counts beyond the switches: room for an axis to brake from
+  the listing's jog speeds at the power-up DC of 256000 counts/s^2.
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
 import pytest
@@ -35,18 +37,25 @@ from dmc_rig import Rig
 
 from drivers.galil import program as dmc_program
 from drivers.galil.client import GalilClient
+from drivers.galil.io_map import GRIPPER
+from plans.layout import load_layout
+from sim.engine import SimEngine
 from sim.galil import errors
 from sim.galil.controller import DmcController
 from sim.galil.kinematic_plant import Contact, KinematicPlant
+from sim.galil.motion import StopCode
 from sim.galil.server import GalilServer
+from sim.part_dims import load_part_dims
+from sim.scenario import Scenario
+from sim.settings import SimSettings
 
 HERE = Path(__file__).resolve().parent
 LISTINGS = HERE / "thesis"
 SHARED_LISTINGS = HERE.parents[2].parent / "shared" / "thesis"
 STEP = 0.002
 
-GRIPPER_TRAVEL = 20_000.0
-GRIPPER_START = {"A": 12_000.0, "B": 6_000.0, "C": 6_000.0, "D": 6_000.0}
+GRIPPER_START = {"A": -40_000.0, "B": 30_000.0, "C": 30_000.0, "D": 6_000.0}
+"""Power-up: every gripper axis between its switches (A counts down from home)."""
 FIXTURE_TRAVEL = {"A": 1_200_000.0, "C": 200_000.0, "D": 200_000.0}
 FIXTURE_START = {"A": 700_000.0, "C": 50_000.0, "D": 50_000.0}
 
@@ -92,8 +101,7 @@ def make_rig(plant: KinematicPlant) -> Rig:
 
 
 def gripper_rig() -> Rig:
-    travel = dict.fromkeys("ABCD", GRIPPER_TRAVEL)
-    return make_rig(KinematicPlant(travel, start=GRIPPER_START, overtravel=1000.0))
+    return make_rig(KinematicPlant.for_controller(GRIPPER, start=GRIPPER_START))
 
 
 def fixture_rig() -> Rig:
@@ -107,18 +115,22 @@ async def gripper_with_program() -> Rig:
 
 
 async def download(rig: Rig, text: str, name: str) -> None:
+    await download_to(rig.controller, text, name)
+    # The server took the program output while it ran; the rig reads it from here on.
+    rig.controller.on_message = rig.capture
+
+
+async def download_to(controller: DmcController, text: str, name: str) -> None:
     """FlexCell's download: strip and check the source, then `DL` it over TCP."""
     program = dmc_program.parse_program(text, name)
-    server = GalilServer(rig.controller)
+    server = GalilServer(controller)
     await server.start()
     try:
         async with GalilClient("127.0.0.1", server.port, name=name) as client:
             await dmc_program.download(client, program)
     finally:
         await server.close()
-    # The server took the program output while it ran; the rig reads it from here on.
-    rig.controller.on_message = rig.capture
-    assert rig.controller.program.lines == program.lines
+    assert controller.program.lines == program.lines
 
 
 def run(rig: Rig, label: str, timeout_s: float = 60.0) -> list[str]:
@@ -214,10 +226,13 @@ async def gripper() -> Rig:
 async def test_gripper_init_homes_every_finger_and_sets_output_1(gripper: Rig) -> None:
     set_outputs(gripper, 9)
     run_to_message(gripper, "INIT", "Initialisation Done")
-    # Homed: A on its forward switch, B, C and D on their reverse switches, zeroed there.
+    # Homed: A on its forward switch, B, C and D on their reverse switches, zeroed there;
+    # in the cell's wiring every one is home, fully open (braked a little past the switch:
+    # 8000^2 / 2 DC of 256000 is 125 counts, and the last servo sample).
     assert gripper.ok("MG _LFA, _LRB, _LRC, _LRD") == " 0.0000 0.0000 0.0000 0.0000"
     assert positions(gripper, "ABCD") == [0.0, 0.0, 0.0, 0.0]
-    assert gripper.plant.position("A") >= GRIPPER_TRAVEL >= 0.0 >= gripper.plant.position("B")
+    home = [gripper.plant.position(a) for a in "ABCD"]
+    assert home == pytest.approx([125.0, -125.0, -125.0, -125.0], abs=5.0)
     gripper.run_until(lambda: not gripper.controller.thread_running(0), 5.0, dt=STEP)
     assert gripper.texts() == ["Initialisation Done", "Motors OFF", "END"]
     # The #CB loop cleared outputs 1-9; then SB 1 (output 1 is the host's "initialised").
@@ -290,6 +305,67 @@ async def test_gripper_moen_and_en(gripper: Rig) -> None:
     assert run(gripper, "MOEN") == ["Motors OFF", "END"]
     assert gripper.ok("MG _MOA, _MOB, _MOC, _MOD") == " 1.0000 1.0000 1.0000 1.0000"
     assert run(gripper, "EN") == ["END"]
+
+
+# --- the gripper listing on the emulated cell's own gripper (PyBullet) -----------------------
+
+
+@pytest.fixture
+def cell() -> Iterator[SimEngine]:
+    engine = SimEngine(SimSettings(), load_layout(), load_part_dims(), Scenario(name="empty"), 1)
+    yield engine
+    engine.close()
+
+
+async def step_until(engine: SimEngine, condition: Callable[[], bool], timeout_s: float) -> None:
+    end = engine.now + timeout_s
+    while not condition():
+        assert engine.now < end, f"condition not met within {timeout_s} s of sim time"
+        await engine.run_for(0.02)
+
+
+async def test_gripper_listing_homes_and_pregrasps_the_cells_own_fingers(cell: SimEngine) -> None:
+    # The fingers' joints read mm closed from fully open; their encoders follow the wiring.
+    gripper = cell.gripper
+    controller = DmcController(gripper, name="gripper")
+    cell.tickers.append(controller)
+    # The emulated cell powers up with the fingers part-closed; close each 10 mm more (A
+    # counting down) and turn D 10 deg, so that every axis has its way home to go.
+    power_up = [gripper.finger_mm(a) for a in "ABC"]
+    specs = [GRIPPER.axis(a) for a in "ABCD"]
+    counts = [spec.away_sign * round(10 * spec.counts_per_unit) for spec in specs]
+    controller.execute("SH ABCD;SP 8000,8000,8000,8000;PR {},{},{},{};BG ABCD".format(*counts))
+    await step_until(cell, lambda: not any(controller.axes[a].moving for a in "ABCD"), 5.0)
+    await cell.run_for(0.5)
+    closed = [gripper.finger_mm(a) for a in "ABC"]
+    assert closed == pytest.approx([mm + 10.0 for mm in power_up], abs=0.1)
+    await download_to(controller, listing("gripper_E2.dmc", RENAMES + GRIPPER_FIXES), "E2")
+
+    said = Rig(KinematicPlant({}), controller)
+    controller.on_message = said.capture
+    controller.execute("XQ #INIT")
+    await step_until(cell, lambda: "Initialisation Done" in said.texts(), 20.0)
+    # Every finger fully open, stopped by the switch the listing homes it to (the first
+    # PR moved the stop codes off "move done"): A forward, B, C and D reverse. The fingers
+    # rest on their stops at home, a few hundredths of a mm either side of the switch point.
+    assert [gripper.finger_mm(a) for a in "ABC"] == pytest.approx([0.0] * 3, abs=0.2)
+    stops = [controller.axes[a].stop_code for a in "ABCD"]
+    assert stops == [StopCode.FORWARD_LIMIT] + [StopCode.REVERSE_LIMIT] * 3
+    home = [float(v) for v in controller.execute("TP").decode().rstrip("\r\n:").split(",")]
+    assert home == pytest.approx([0.0] * 4, abs=0.2 * GRIPPER.axis("A").counts_per_unit)
+    await step_until(cell, lambda: not controller.thread_running(0), 5.0)
+    assert controller.error_code == 0
+    assert controller.output(1) == 1
+
+    controller.execute("XQ #PRGRDIS")
+    await step_until(cell, lambda: not controller.thread_running(0), 10.0)
+    assert controller.error_code == 0
+    assert controller.output(4) == 1
+    # PA -10000,13000: A 18.1 mm and B 23.6 mm closed, C still open (to within where each
+    # finger rested when #INIT zeroed it).
+    per_mm = GRIPPER.axis("A").counts_per_unit
+    closed = [gripper.finger_mm(a) for a in "ABC"]
+    assert closed == pytest.approx([10000 / per_mm, 13000 / per_mm, 0.0], abs=0.25)
 
 
 # --- the fixture (Listing E.3) --------------------------------------------------------------
