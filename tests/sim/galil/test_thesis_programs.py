@@ -9,8 +9,9 @@ each below with its reason. Every label then runs on a kinematic plant:
   `drivers.galil.io_map`), which follows the listing: finger A homes at its forward limit
   and closes toward negative counts; B, C and D home at their reverse limits (#INIT's
   `IF (_LFA=1);BG A;ENDIF`, `IF (_LRB=1)...`); B and C close toward positive counts, D is
-  jogged negative by #START3; the tactile pads of A, B and C are inputs 1, 2 and 3. The same
-  listing on the emulated cell's PyBullet gripper: tests/sim/test_thesis_gripper.py;
+  jogged negative by #START3; the tactile pads of A, B and C are inputs 1, 2 and 3. Its
+  #INIT and #PRGRDIS also run on the emulated cell's PyBullet gripper (below), its #START2
+  in tests/sim/test_thesis_gripper.py;
 - fixture: wired as the listing implies: jaw A homes at its forward limit, C and D at their
   reverse limits (#INIT's `JG spd,,-spd,-spd`); A clamps toward its forward limit
   (#FIXING's `JGA=70000`).
