@@ -21,6 +21,7 @@ from collections.abc import Iterable, Mapping
 import networkx as nx
 
 from plans.errors import PlanProblem
+from plans.fixture_grasp import fixture_problems
 from plans.model import OperationKind, Part, Plan
 
 MAX_CYCLES_REPORTED = 5
@@ -172,7 +173,8 @@ def cell_problems(
     plan: Plan, parts: Mapping[str, Part], places: Iterable[str]
 ) -> list[PlanProblem]:
     """What keeps a valid plan from being made on a cell that has models of `parts` (vision
-    and grasp planning work from them) and whose layout names `places`; empty: it can."""
+    and grasp planning work from them), whose layout names `places` and whose fixture holds
+    what the data sheet says (`plans.fixture_grasp`); empty: it can."""
     problems: list[PlanProblem] = []
     known = ", ".join(sorted(parts)) or "none"
     for i, part in enumerate(plan.parts):
@@ -192,7 +194,9 @@ def cell_problems(
                     f"{model.shape.value} in this cell's model",
                 )
             )
-    return problems + place_problems(plan, places)
+    # The fixture's check sizes the parts by their shape: only once they match the models.
+    fixture = fixture_problems(plan) if not problems else []
+    return problems + place_problems(plan, places) + fixture
 
 
 def plan_warnings(plan: Plan) -> list[PlanProblem]:
