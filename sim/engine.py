@@ -92,8 +92,9 @@ class SimEngine:
                 self.world,
                 self.attachments,
                 settings.fixture,
-                start.jaws_mm if start else (0.0, 0.0),
+                start.jaws_mm if start else 0.0,
                 start.fixture_rotation_deg if start else 0.0,
+                start.fixture_fingers_mm if start else (0.0, 0.0),
             )
             self.assembly = AssemblyRules(self.world, self.attachments, settings.assembly)
             self.placed = place_parts(self.world, scenario, seed) if scenario is not None else {}

@@ -1,10 +1,11 @@
 """The flexible fixture's physics behind its emulated DMC-21x3 (a `sim.plant.MotorPlant`).
 
-Axes A and C each drive one pair of jaws (counts from home = closed, the reverse limit
-switch, counting up as they open), axis D the turntable that carries them. A jaw blocked
+Wired as drivers/galil/io_map.py says: axis A drives all four jaws, self-centring (home =
+closed, A's forward switch; its counts go down as they open), axis B the turntable that
+carries them, C and D the two finger pairs' carriages (they touch nothing). A jaw blocked
 by a part stops while the controller's set-point runs on, so the position error grows:
 what `#FIXING` watches.
-A part is clamped (fixed to the turntable, so axis D turns it) once both jaws of a pair
+A part is clamped (fixed to the turntable, so axis B turns it) once both jaws of a pair
 press on it, and released once no pair does for the debounce time. The jaws are
 self-centring and square what stands on the plate between them (data sheet: +/-0.05 mm,
 2500 N): the clamp centres the part's axis on each pair that bears and stands it upright,
@@ -32,7 +33,12 @@ import numpy as np
 import pybullet as p
 import structlog
 
-from drivers.galil.io_map import FIXTURE
+from drivers.galil.io_map import (
+    FIXTURE,
+    FIXTURE_FINGER_AXES,
+    FIXTURE_JAW_AXIS,
+    FIXTURE_ROTATION_AXIS,
+)
 from drivers.rapid.irb140 import quat_from_matrix
 from sim.attachments import (
     Attachment,
@@ -61,7 +67,7 @@ SQUARED_KINDS = frozenset({"shaft", "small_gear", "big_gear"})
 class _Clamp:
     attachment: Attachment
     stops: dict[str, float] = field(default_factory=dict)
-    """Axis -> the joint position (m) where its pair met the part: both jaws stop there
+    """Jaw pair -> the joint position (m) where it met the part: both jaws stop there
     (self-centring: the part is centred between them)."""
     jaws_at: dict[str, float] = field(default_factory=dict)
     """Jaw name -> its joint position (m) after the last physics step, for stopped pairs."""
@@ -75,8 +81,9 @@ class FixturePlant(ServoPlant):
         world: World,
         attachments: Attachments,
         settings: FixturePlantSettings,
-        start_mm: tuple[float, float] = (0.0, 0.0),
+        start_jaws_mm: float = 0.0,
         start_rotation_deg: float = 0.0,
+        start_fingers_mm: tuple[float, float] = (0.0, 0.0),
     ) -> None:
         super().__init__()
         self._world = world
@@ -86,23 +93,33 @@ class FixturePlant(ServoPlant):
         jaw = ServoTuning.of(settings, settings.servo_stiffness_n_per_mm, settings.jaw_force_n)
         turn = ServoTuning.of(settings, settings.rotation_torque_nm, settings.rotation_torque_nm)
         self._pairs: dict[str, tuple[str, ...]] = {}
-        for axis, name, _ in JAWS:
-            self._pairs.setdefault(axis, ())
-            self._pairs[axis] += (name,)
-        self._servos = {
-            axis: ServoAxis(FIXTURE.axis(axis), tuple(j[f"slide_{n}"] for n in names), False, jaw)
-            for axis, names in self._pairs.items()
-        }
-        self._servos["D"] = ServoAxis(
-            FIXTURE.axis("D"),
-            (j["rotate_D"],),
-            True,
-            turn,
-            forward_switch_overtravel=world.fixture_geometry.rotation_overtravel,
+        for pair, name, _ in JAWS:
+            self._pairs[pair] = (*self._pairs.get(pair, ()), name)
+        self._jaws = ServoAxis(
+            FIXTURE.axis(FIXTURE_JAW_AXIS),
+            tuple(j[f"slide_{name}"] for _, name, _ in JAWS),
+            False,
+            jaw,
         )
-        for axis, start in zip(("A", "C"), start_mm, strict=True):
-            self._servos[axis].start_at(world.client, world.fixture, start)
-        self._servos["D"].start_at(world.client, world.fixture, start_rotation_deg)
+        rotation = FIXTURE.axis(FIXTURE_ROTATION_AXIS)
+        self._servos = {
+            FIXTURE_JAW_AXIS: self._jaws,
+            rotation.letter: ServoAxis(
+                rotation,
+                (j[f"rotate_{rotation.letter}"],),
+                True,
+                turn,
+                forward_switch_overtravel=world.fixture_geometry.rotation_overtravel,
+            ),
+        }
+        for letter in FIXTURE_FINGER_AXES:
+            self._servos[letter] = ServoAxis(
+                FIXTURE.axis(letter), (j[f"slide_{letter}"],), False, jaw
+            )
+        self._jaws.start_at(world.client, world.fixture, start_jaws_mm)
+        self._servos[rotation.letter].start_at(world.client, world.fixture, start_rotation_deg)
+        for letter, start in zip(FIXTURE_FINGER_AXES, start_fingers_mm, strict=True):
+            self._servos[letter].start_at(world.client, world.fixture, start)
         self._jaw_links = {name: world.fixture_links[f"jaw_{name}"] for _, name, _ in JAWS}
         self._jaw_joints = {name: j[f"slide_{name}"] for _, name, _ in JAWS}
         self._plate_link = world.fixture_links["turntable"]
@@ -126,11 +143,12 @@ class FixturePlant(ServoPlant):
 
     # --- state ----------------------------------------------------------------------------
 
-    def jaw_mm(self, axis: str) -> float:
-        return self._servo(axis).position_units
+    def jaw_mm(self) -> float:
+        """The jaws' opening from closed (home), mm: each jaw's face is this far out."""
+        return self._jaws.position_units
 
     def rotation_deg(self) -> float:
-        return self._servos["D"].position_units
+        return self._servo(FIXTURE_ROTATION_AXIS).position_units
 
     @property
     def clamped_part(self) -> str | None:
@@ -151,10 +169,10 @@ class FixturePlant(ServoPlant):
         if clamp is None or not clamp.stops:
             return velocities, forces
         index = self._joint_index
-        for axis, stop in clamp.stops.items():
-            servo = self._servos[axis]
-            cap = servo.to_joint(servo.spec.max_speed)
-            for name in self._pairs[axis]:
+        servo = self._jaws
+        cap = servo.to_joint(servo.spec.max_speed)
+        for pair, stop in clamp.stops.items():
+            for name in self._pairs[pair]:
                 i = index[self._jaw_joints[name]]
                 back = servo.tuning.gain_per_s * (stop - clamp.jaws_at[name])
                 back = max(-cap, min(cap, back))
@@ -169,7 +187,7 @@ class FixturePlant(ServoPlant):
         forces = contact_forces(w, w.fixture, self._jaw_links.values())
         self._jaw_forces = {name: forces[link] for name, link in self._jaw_links.items()}
         if self._clamped is not None and self._clamped.stops:
-            names = [n for axis in self._clamped.stops for n in self._pairs[axis]]
+            names = [n for pair in self._clamped.stops for n in self._pairs[pair]]
             states = p.getJointStates(
                 w.fixture, [self._jaw_joints[n] for n in names], physicsClientId=w.client
             )
@@ -197,8 +215,8 @@ class FixturePlant(ServoPlant):
         """Pairs both of whose jaws press on `body` (contact forces: jaws not yet stopped)."""
         threshold = self._settings.clamp_threshold_n
         return [
-            axis
-            for axis, names in self._pairs.items()
+            pair
+            for pair, names in self._pairs.items()
             if all(self._jaw_forces[n].get(body, 0.0) >= threshold for n in names)
         ]
 
@@ -208,26 +226,26 @@ class FixturePlant(ServoPlant):
         s = self._settings
         reach = s.clamp_stop_tolerance_mm * MM
         held = []
-        for axis, stop in clamp.stops.items():
-            jaws = self._pairs[axis]
+        velocity, force = self._jaws.drive()
+        for pair, stop in clamp.stops.items():
+            jaws = self._pairs[pair]
             at = sum(clamp.jaws_at[n] for n in jaws) / len(jaws)
-            velocity, force = self._servos[axis].drive()
             if at <= stop + reach and velocity < 0.0 and force >= s.clamp_threshold_n:
-                held.append(axis)
+                held.append(pair)
         return held
 
-    def _stop_pairs(self, clamp: _Clamp, body: int, axes: list[str]) -> None:
+    def _stop_pairs(self, clamp: _Clamp, body: int, pairs: list[str]) -> None:
         """The pairs' jaws stop colliding with the clamped part and stop where they met it."""
         w = self._world
         c = w.client
-        for axis in axes:
-            if axis in clamp.stops:
+        for pair in pairs:
+            if pair in clamp.stops:
                 continue
-            jaws = self._pairs[axis]
+            jaws = self._pairs[pair]
             states = p.getJointStates(
                 w.fixture, [self._jaw_joints[n] for n in jaws], physicsClientId=c
             )
-            clamp.stops[axis] = sum(st[0] for st in states) / len(states)
+            clamp.stops[pair] = sum(st[0] for st in states) / len(states)
             clamp.jaws_at.update({n: st[0] for n, st in zip(jaws, states, strict=True)})
             for name in jaws:
                 p.setCollisionFilterPair(
@@ -238,7 +256,7 @@ class FixturePlant(ServoPlant):
         """Detach the part; the plate and the stopped jaws touch it again."""
         w = self._world
         part = w.parts.get(clamp.attachment.part)
-        stopped = [self._jaw_links[n] for axis in clamp.stops for n in self._pairs[axis]]
+        stopped = [self._jaw_links[n] for pair in clamp.stops for n in self._pairs[pair]]
         clamp.stops.clear()
         if part is None:
             return  # removed from the world: its constraint and filters went with it
@@ -274,8 +292,8 @@ class FixturePlant(ServoPlant):
         local = np.array([[c, -sn * up, 0.0], [sn, c * up, 0.0], [0.0, 0.0, up]])
         centred = np.array(
             [
-                0.0 if "A" in bearing else float(origin[0]),
-                0.0 if "C" in bearing else float(origin[1]),
+                0.0 if "x" in bearing else float(origin[0]),
+                0.0 if "y" in bearing else float(origin[1]),
                 top if up > 0 else float(origin[2]),
             ]
         )

@@ -78,8 +78,11 @@ class DeviceStart(_Strict):
     arm_joints_deg: tuple[float, float, float, float, float, float] | None = None
     fingers_mm: tuple[float, float, float] = (20.0, 20.0, 20.0)
     finger_rotation_deg: float = 0.0
-    jaws_mm: tuple[float, float] = (10.0, 10.0)
+    jaws_mm: float = 10.0
+    """The fixture's jaws' opening from closed (axis A)."""
     fixture_rotation_deg: float = 0.0
+    fixture_fingers_mm: tuple[float, float] = (10.0, 10.0)
+    """The fixture's finger pairs (axes C and D), mm from their home switches."""
 
 
 class MoveEvent(_Strict):

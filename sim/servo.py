@@ -58,12 +58,14 @@ class ServoAxis:
     rotary: bool
     tuning: ServoTuning
     forward_switch_overtravel: float = 0.0
-    """How far past the end of travel the forward switch sits (a rotary axis whose last
-    working position is its full travel must not stand on its switch there)."""
+    """How far past the end of travel the switch away from home sits (the forward one unless
+    the axis homes forward; a rotary axis whose last working position is its full travel
+    must not stand on its switch there)."""
     setpoint_counts: float = 0.0
     servo_on: bool = True
     _position: float = field(default=0.0, init=False)
-    """Actual position in axis units (mm or deg), read after each physics step."""
+    """Actual position in axis units (mm or deg) away from home, read after each physics
+    step; the joints count the same way."""
 
     def to_joint(self, units: float) -> float:
         return math.radians(units) if self.rotary else units * MM
@@ -77,23 +79,33 @@ class ServoAxis:
 
     @property
     def position_counts(self) -> float:
-        """The encoder reading: whole counts, as a quadrature encoder gives them."""
-        return float(round(self._position * self.spec.counts_per_unit))
+        """The encoder reading: whole counts, as a quadrature encoder gives them (positions
+        away from home take the axis' `away_sign`)."""
+        return float(self.spec.away_sign * round(self._position * self.spec.counts_per_unit))
 
     @property
-    def reverse_limit(self) -> bool:
+    def home_limit(self) -> bool:
         return self._position <= self.tuning.limit_tolerance
 
     @property
-    def forward_limit(self) -> bool:
+    def far_limit(self) -> bool:
+        """The switch at the other end of travel."""
         end = self.spec.travel + self.forward_switch_overtravel
         return self._position >= end - self.tuning.limit_tolerance
+
+    @property
+    def reverse_limit(self) -> bool:
+        return self.home_limit if self.spec.home_switch == "reverse" else self.far_limit
+
+    @property
+    def forward_limit(self) -> bool:
+        return self.far_limit if self.spec.home_switch == "reverse" else self.home_limit
 
     def start_at(self, client: int, body: int, units: float) -> None:
         for joint in self.joints:
             p.resetJointState(body, joint, self.to_joint(units), 0.0, physicsClientId=client)
         self._position = units
-        self.setpoint_counts = units * self.spec.counts_per_unit
+        self.setpoint_counts = self.spec.away_sign * units * self.spec.counts_per_unit
 
     def drive(self) -> tuple[float, float]:
         """The joint velocity demand (joint units/s) and force limit for this step.
@@ -106,7 +118,8 @@ class ServoAxis:
         t = self.tuning
         if not self.servo_on:
             return 0.0, t.limp_friction
-        error = self.setpoint_counts / self.spec.counts_per_unit - self._position
+        error = self.spec.away_sign * self.setpoint_counts / self.spec.counts_per_unit
+        error -= self._position
         speed = max(-self.spec.max_speed, min(self.spec.max_speed, t.gain_per_s * error))
         force = min(t.max_force, t.stiffness_per_unit * abs(error) + t.limp_friction)
         return self.to_joint(speed), force

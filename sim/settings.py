@@ -99,10 +99,11 @@ class GripperPlantSettings(StrictModel):
 
 class FixturePlantSettings(StrictModel):
     jaw_force_n: float = Field(
-        1000.0,
+        2500.0,
         gt=0,
-        description="max force per jaw (the real fixture's 2500 N would make contacts stiffer "
-        "than a 1/240 s step resolves; the clamp is a constraint once both jaws bear)",
+        description="max force per jaw: the data sheet's grasping force (each jaw's limit; the "
+        "servo reaches it only at 5 mm of error, and the clamp is a constraint once both jaws "
+        "of a pair bear)",
     )
     clamp_threshold_n: float = Field(
         5.0, gt=0, description="jaw normal force that counts as clamping"
@@ -137,7 +138,7 @@ class FixturePlantSettings(StrictModel):
         gt=0,
         description="jaw-to-part contact as a spring (1 mm at 1000 N) while the jaws close on "
         "a part (once it is clamped they no longer touch it): the solver's default rigid "
-        "contact let the 1000 N jaws sink 1 mm into it",
+        "contact let 1000 N jaws sink 1 mm into it",
     )
     jaw_contact_damping_n_s_per_m: float = Field(
         600.0, gt=0, description="damping of that spring (about critical for the parts' mass)"

@@ -10,13 +10,19 @@ import structlog
 
 from drivers.devices.galil_device import GalilDevice
 from drivers.devices.interfaces import FixtureState
-from drivers.devices.settings import FIXTURE_ROTATION_AXIS, FixtureSettings
+from drivers.devices.settings import FixtureSettings
 from drivers.galil import record as qr
-from drivers.galil.io_map import FIXTURE
+from drivers.galil.io_map import (
+    FIXTURE,
+    FIXTURE_FINGER_AXES,
+    FIXTURE_JAW_AXIS,
+    FIXTURE_ROTATION_AXIS,
+)
 
 log = structlog.get_logger(__name__)
 
-JAWS = ("A", "C")
+LINEAR = (FIXTURE_JAW_AXIS, *FIXTURE_FINGER_AXES)
+"""The jaws and the two finger pairs, as `FixtureState.jaw_positions_mm` reports them."""
 
 
 class GalilFixture(GalilDevice):
@@ -27,11 +33,11 @@ class GalilFixture(GalilDevice):
         super().__init__(self.settings)
 
     async def initialise(self) -> None:
-        """Halt, make sure the program is there, home and pre-open the jaws, rotation to 0
-        (`#INIT`)."""
+        """Halt, make sure the program is there, home and pre-open the jaws, set the finger
+        pairs, rotation to 0 (`#INIT`)."""
         await self.ensure_program()
         await self._client.set_variables(self._variables())
-        jaw = FIXTURE.axis("A")
+        jaw = FIXTURE.axis(FIXTURE_JAW_AXIS)
         rot = FIXTURE.axis(FIXTURE_ROTATION_AXIS)
         # Homing runs the whole jaw course at worst, then the pre-open move.
         travel_s = (jaw.travel + self.settings.preopen_mm) / jaw.max_speed
@@ -49,16 +55,16 @@ class GalilFixture(GalilDevice):
         await self.fix()
 
     async def fix(self) -> None:
-        """Close the jaws until both pairs are clamped (`#FIXING`)."""
+        """Close the jaws until they are clamped on the part (`#FIXING`)."""
         await self._client.set_variables(self._variables())
-        jaw = FIXTURE.axis("A")
+        jaw = FIXTURE.axis(FIXTURE_JAW_AXIS)
         travel_s = self.settings.preopen_mm / jaw.max_speed
         await self._run("#FIXING", FIXTURE.outputs["fixing_done"], travel_s, "FIXING DONE!")
 
     async def release(self) -> None:
         """Open the jaws to the pre-open position (`#RELEASE`)."""
         await self._client.set_variables(self._variables())
-        jaw = FIXTURE.axis("A")
+        jaw = FIXTURE.axis(FIXTURE_JAW_AXIS)
         travel_s = jaw.travel / jaw.max_speed
         await self._run("#RELEASE", FIXTURE.outputs["released"], travel_s, "ASSEMBLY RELEASED!")
 
@@ -81,19 +87,20 @@ class GalilFixture(GalilDevice):
 
     async def state(self) -> FixtureState:
         record = await self._client.record()
-        jaw = FIXTURE.axis("A")
         rot = FIXTURE.axis(FIXTURE_ROTATION_AXIS)
-        a, c = (record.axis(j).motor_position / jaw.counts_per_unit for j in JAWS)
+        a, c, d = (_mm(record, letter) for letter in LINEAR)
         return FixtureState(
-            jaw_positions_mm=(a, c),
+            jaw_positions_mm=(a, c, d),
             rotation_deg=record.axis(FIXTURE_ROTATION_AXIS).motor_position / rot.counts_per_unit,
             clamped=record.output(FIXTURE.outputs["fixing_done"]) == 1,
         )
 
     def _variables(self) -> dict[str, float]:
-        jaw = FIXTURE.axis("A")
+        jaw = FIXTURE.axis(FIXTURE_JAW_AXIS)
+        fingers = FIXTURE.axis(FIXTURE_FINGER_AXES[0])
         return {
-            "OPEN": round(self.settings.preopen_mm * jaw.counts_per_unit),
+            "OPEN": jaw.away_sign * round(self.settings.preopen_mm * jaw.counts_per_unit),
+            "FING": fingers.away_sign * round(self.settings.fingers_mm * fingers.counts_per_unit),
             "CLAMPTE": self.settings.clamp_error_counts,
         }
 
@@ -102,12 +109,15 @@ class GalilFixture(GalilDevice):
         await self._run_program(label, output, timeout_s, message)
 
     def describe(self, record: qr.DataRecord) -> str:
-        jaw = FIXTURE.axis("A")
         rot = FIXTURE.axis(FIXTURE_ROTATION_AXIS)
-        jaws = ", ".join(
-            f"{j} {record.axis(j).motor_position / jaw.counts_per_unit:.1f} mm" for j in JAWS
-        )
+        jaws = ", ".join(f"{letter} {_mm(record, letter):.1f} mm" for letter in LINEAR)
         rotation = record.axis(FIXTURE_ROTATION_AXIS).motor_position / rot.counts_per_unit
         clamped = record.output(FIXTURE.outputs["fixing_done"]) == 1
         clamp = "clamped" if clamped else "not clamped"
         return f"jaws {jaws}, rotation {rotation:.1f} deg, {clamp}"
+
+
+def _mm(record: qr.DataRecord, letter: str) -> float:
+    """A linear axis' position in mm away from its home switch."""
+    spec = FIXTURE.axis(letter)
+    return spec.away_sign * record.axis(letter).motor_position / spec.counts_per_unit

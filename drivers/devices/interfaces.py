@@ -66,7 +66,8 @@ class GripperState:
 
 @dataclass(frozen=True)
 class FixtureState:
-    jaw_positions_mm: tuple[float, float]
+    jaw_positions_mm: tuple[float, float, float]
+    """mm from home: the jaws' opening (axis A), then the finger pairs (C, D)."""
     rotation_deg: float
     clamped: bool
 

@@ -13,11 +13,15 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Discriminator, Field, Tag, model_validator
 
-from drivers.galil.io_map import FIXTURE
+from drivers.galil.io_map import (
+    FIXTURE,
+    FIXTURE_FINGER_AXES,
+    FIXTURE_JAW_AXIS,
+    FIXTURE_ROTATION_AXIS,
+)
 from drivers.galil.settings import GalilClientSettings
 from drivers.settings import CAMERA_PORT, FIXTURE_PORT, GRIPPER_PORT, LOOPBACK, StrictModel
 
-FIXTURE_ROTATION_AXIS = "D"
 CAMERA_KIND = (
     'The camera driver: "http" (a frame server, as the emulated cell\'s) or "opencv" (a USB '
     "webcam on the cell PC, through OpenCV)."
@@ -80,21 +84,31 @@ class FixtureSettings(GalilDeviceSettings):
     preopen_mm: float = Field(
         45.0, gt=0, description="jaw position the jaws open to (#INIT, #RELEASE), mm from home"
     )
+    fingers_mm: float = Field(
+        8.0,
+        ge=0,
+        description="where #INIT sets both finger pairs (axes C and D), mm from home: the "
+        "thesis's 80000 counts",
+    )
     clamp_error_counts: int = Field(
-        700,
+        7000,
         gt=0,
-        description="position error that means a jaw pair is clamped (CLAMPTE). It must stay "
+        description="position error that means the jaws are clamped (CLAMPTE). It must stay "
         "well above a free jaw's following error, speed / servo gain (20 mm/s over the "
-        "emulated servo's 100 1/s: 200 counts; a tuned DMC with feed-forward lags less), and "
-        "low enough that the squeeze after contact (CLAMPTE plus the ST braking) is moderate",
+        "emulated servo's 100 1/s: 0.2 mm, 2000 counts; a tuned DMC with feed-forward lags "
+        "less), and low enough that the squeeze after contact (CLAMPTE plus the ST braking) "
+        "is moderate",
     )
     max_rotation_deg: float = Field(210.0, gt=0, description="rotation range from home")
 
     @model_validator(mode="after")
     def _within_travel(self) -> FixtureSettings:
-        jaw_run = FIXTURE.axis("A").travel
+        jaw_run = FIXTURE.axis(FIXTURE_JAW_AXIS).travel
         if self.preopen_mm > jaw_run:
             raise ValueError(f"preopen_mm {self.preopen_mm:g} beyond the jaw run {jaw_run:g} mm")
+        finger_run = FIXTURE.axis(FIXTURE_FINGER_AXES[0]).travel
+        if self.fingers_mm > finger_run:
+            raise ValueError(f"fingers_mm {self.fingers_mm:g} beyond their run {finger_run:g} mm")
         if self.max_rotation_deg > FIXTURE.axis(FIXTURE_ROTATION_AXIS).travel:
             raise ValueError(f"max_rotation_deg {self.max_rotation_deg:g} beyond the rotary range")
         return self

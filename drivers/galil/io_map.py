@@ -78,15 +78,39 @@ GRIPPER = ControllerMap(
 # Finger rotation (axis D, degrees) for each finger configuration of CELL_REFERENCE.
 FINGER_ROTATION_DEG: dict[int, float] = {1: 0.0, 2: 60.0, 3: 90.0}
 
-# Fixture: A and C are the two pairs of self-centring jaws (50 mm run each, full travel in
-# 2.5 s), D the rotary axis (up to 210 deg at 360 deg/s). Axis B is not fitted.
+# Fixture, wired as the thesis's program drives it (Listing E.3, shared/thesis/fixture_E3.dmc):
+# - A, the driving module's linear move: it opens and closes the holders, whose four jaws
+#   clamp the part self-centred (#FIXING clamps with A alone). It homes at its forward
+#   switch, jaws closed (#INIT jogs A positive), and opens toward negative counts. The
+#   listing opens it by 500000 counts from home; taken as the data sheet's 50 mm run of
+#   every holder, that is 10000 counts/mm (its 70000 counts/s jog is then 7 mm/s, under
+#   the 20 mm/s of a 50 mm run in 2.5 s).
+# - C and D, the two finger pairs: the listing homes them at their reverse switches and
+#   moves them only together, 80000 counts open at #INIT and 80000 more at #RELEASE. The
+#   sources give neither their scale nor their run; assumed the holders' (10000 counts/mm,
+#   50 mm, 20 mm/s), so #INIT sets them 8 mm and #RELEASE 16 mm out.
+# - B, the rotation (up to 210 deg at 360 deg/s, 7.5 N m): the data sheet's driving module
+#   turns, but the listing never moves B and uses A, C and D for the rest, so rotation is
+#   on the one axis left. 100 counts/deg is FlexCell's choice (the sources give none).
 FIXTURE = ControllerMap(
     name="fixture",
     axes=(
-        AxisSpec("A", "jaw pair 1", counts_per_unit=1000.0, travel=50.0, max_speed=20.0),
-        AxisSpec("C", "jaw pair 2", counts_per_unit=1000.0, travel=50.0, max_speed=20.0),
-        AxisSpec("D", "rotation", counts_per_unit=100.0, travel=210.0, max_speed=360.0),
+        AxisSpec(
+            "A",
+            "jaws (holders)",
+            counts_per_unit=10000.0,
+            travel=50.0,
+            max_speed=20.0,
+            home_switch="forward",
+        ),
+        AxisSpec("B", "rotation", counts_per_unit=100.0, travel=210.0, max_speed=360.0),
+        AxisSpec("C", "finger pair 1", counts_per_unit=10000.0, travel=50.0, max_speed=20.0),
+        AxisSpec("D", "finger pair 2", counts_per_unit=10000.0, travel=50.0, max_speed=20.0),
     ),
     inputs={},
     outputs={"fixing_done": 1, "released": 2, "prefixing_done": 3, "rotate_done": 4},
 )
+
+FIXTURE_JAW_AXIS = "A"
+FIXTURE_ROTATION_AXIS = "B"
+FIXTURE_FINGER_AXES = ("C", "D")

@@ -1,8 +1,10 @@
 """A kinematic stand-in for the physics: ideal servos, limit switches, contact inputs.
 
 Each fitted axis follows its set-point exactly while the servo is on and stays where it
-is while off. Limit switches trip at 0 (reverse, home) and at the axis' travel
-(forward); hard stops `overtravel` counts beyond them keep a runaway bounded. A `Contact`
+is while off. Limit switches trip at home (0) and `travel` counts away from it: an axis
+homes at its reverse switch and runs up to +travel, or (listed in `home_forward`) homes at
+its forward switch and runs down to -travel. Hard stops `overtravel` counts beyond the
+switches keep a runaway bounded. A `Contact`
 is something an axis runs into (a part between the fingers, the part in the jaws): the
 axis cannot pass it, and the contact's input reads 0 (active low) while it touches.
 Used by the emulator's tests and by `flexcell`'s driver tests when PyBullet is not needed.
@@ -39,8 +41,13 @@ class KinematicPlant:
         contacts: Iterable[Contact] = (),
         overtravel: float | Mapping[str, float] = 500.0,
         inputs: int = 8,
+        home_forward: Iterable[str] = (),
     ) -> None:
         self.travel = dict(travel)
+        forward = set(home_forward)
+        self._range = {
+            a: (-span, 0.0) if a in forward else (0.0, span) for a, span in self.travel.items()
+        }
         self._positions = {a: float((start or {}).get(a, 0.0)) for a in self.travel}
         self._set_points = dict(self._positions)
         self._servo = dict.fromkeys(self.travel, False)
@@ -60,13 +67,15 @@ class KinematicPlant:
         start: Mapping[str, float] | None = None,
         contacts: Iterable[Contact] = (),
     ) -> KinematicPlant:
-        """A plant with the axes and travels of `drivers.galil.io_map` (GRIPPER, FIXTURE).
+        """A plant with the axes, travels and home switches of `drivers.galil.io_map`
+        (GRIPPER, FIXTURE).
 
         The hard stops sit 5 mm (or degrees) beyond the switches, room for an axis to brake.
         """
         overtravel = {a.letter: 5.0 * a.counts_per_unit for a in wiring.axes}
         travel = {a.letter: float(a.travel_counts) for a in wiring.axes}
-        return cls(travel, start, contacts, overtravel=overtravel)
+        forward = [a.letter for a in wiring.axes if a.home_switch == "forward"]
+        return cls(travel, start, contacts, overtravel=overtravel, home_forward=forward)
 
     @property
     def axes(self) -> tuple[str, ...]:
@@ -84,10 +93,10 @@ class KinematicPlant:
         return self._positions[axis]
 
     def forward_limit(self, axis: str) -> bool:
-        return self._positions[axis] >= self.travel[axis]
+        return self._positions[axis] >= self._range[axis][1]
 
     def reverse_limit(self, axis: str) -> bool:
-        return self._positions[axis] <= 0.0
+        return self._positions[axis] <= self._range[axis][0]
 
     def digital_input(self, n: int) -> int:
         for contact in self.contacts:
@@ -100,11 +109,11 @@ class KinematicPlant:
 
     def step(self, dt: float) -> None:
         """Move every servoed axis to its set-point, as far as stops and contacts allow."""
-        for axis, travel in self.travel.items():
+        for axis, (low, high) in self._range.items():
             if not self._servo[axis]:
                 continue
             beyond = self.overtravel[axis]
-            goal = min(max(self._set_points[axis], -beyond), travel + beyond)
+            goal = min(max(self._set_points[axis], low - beyond), high + beyond)
             here = self._positions[axis]
             for contact in self.contacts:
                 if contact.axis != axis:

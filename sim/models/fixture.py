@@ -1,12 +1,16 @@
-"""The four-DOF flexible fixture: housing, turntable (axis D) and two pairs of jaws (A, C).
+"""The four-DOF flexible fixture: housing, turntable (axis B), four jaws (axis A) and the
+two finger pairs' carriages (axes C and D), wired as drivers/galil/io_map.py says.
 
-Jaw positions count from home, the jaws closed on their reverse limit switches, upward as
-they open (as drivers/galil/programs/fixture.dmc expects). The body's frame sits at the
-layout's fixture position: the centre between the jaws at
-the height of their top faces. The turntable turns about that frame's z axis and carries
-the jaws, so a clamped part turns with it. Jaw pair A closes along the turntable's x axis,
-pair C along its y axis; each jaw is its own prismatic joint, both of a pair driven by one
-axis (see sim/fixture_plant.py).
+Joint positions count from home upward, away from the axis' home switch: the jaws' from
+closed (home: A's forward switch, so A's encoder counts down as they open), the carriages'
+from their reverse switches. Every linear joint runs `switch_overtravel` past both
+switches before its hard stop: room to brake from a jog, as the thesis's #INIT and
+#FIXING need. The body's frame sits at the layout's fixture position: the centre between
+the jaws at the height of their top faces. The turntable turns about that frame's z axis
+and carries the jaws, so a clamped part turns with it. Jaw pair x closes along the
+turntable's x axis, pair y along its y axis; each jaw is its own prismatic joint, all four
+driven by axis A, self-centring (see sim/fixture_plant.py). The carriages are not seen and
+touch nothing: the sources do not say what C and D move (see docs/sim.md, assumptions).
 
 The turntable is hollow, as rotary tables commonly are: a central bore runs through it and
 the housing, so a shaft can stand tip down through a gear fixed on the plate (the
@@ -19,7 +23,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from drivers.galil.io_map import FIXTURE
+from drivers.galil.io_map import (
+    FIXTURE,
+    FIXTURE_FINGER_AXES,
+    FIXTURE_JAW_AXIS,
+    FIXTURE_ROTATION_AXIS,
+)
 from sim.models.urdf import Box, Cylinder, Joint, Link, Rgba, Robot, ring
 
 HOUSING_RGBA: Rgba = (0.2, 0.3, 0.45, 1.0)
@@ -39,12 +48,14 @@ class FixtureGeometry:
     turntable_thickness: float = 5.0
     turntable_radius: float = 90.0
     closed_half_gap: float = 5.0
-    """Jaw face to centre at position 0 (home: jaws closed, the reverse limit switch)."""
-    travel: float = FIXTURE.axis("A").travel
+    """Jaw face to centre at position 0 (home: jaws closed, on A's forward switch)."""
+    travel: float = FIXTURE.axis(FIXTURE_JAW_AXIS).travel
+    switch_overtravel: float = 2.0
+    """mm from each switch of a linear axis to its hard stop."""
     jaw_thickness: float = 15.0
     jaw_width: float = 20.0
     jaw_mass: float = 0.3
-    rotation_travel: float = FIXTURE.axis("D").travel
+    rotation_travel: float = FIXTURE.axis(FIXTURE_ROTATION_AXIS).travel
     rotation_overtravel: float = 1.0
     """The forward switch sits this far beyond 210 deg (so 210 deg is a working position)."""
     bore_diameter: float = 30.0
@@ -62,8 +73,8 @@ class FixtureGeometry:
         return self.closed_half_gap + position_mm
 
 
-JAWS = (("A", "A_pos", 0.0), ("A", "A_neg", 180.0), ("C", "C_pos", 90.0), ("C", "C_neg", 270.0))
-"""(axis, jaw name, direction of the jaw from the centre in deg about the turntable z)."""
+JAWS = (("x", "x_pos", 0.0), ("x", "x_neg", 180.0), ("y", "y_pos", 90.0), ("y", "y_neg", 270.0))
+"""(pair, jaw name, direction of the jaw from the centre in deg about the turntable z)."""
 
 
 def bored_plate(size_x: float, size_y: float, height: float, z: float, bore: float) -> list[Box]:
@@ -111,11 +122,11 @@ def build_fixture(g: FixtureGeometry, jaw_force_n: float) -> Robot:
     housing.collision += bored_plate(sx, sy, housing_h, z, g.bore_diameter)
     housing.visual.append((Box((sx, sy, housing_h), xyz_mm=(0, 0, z)), HOUSING_RGBA))
     robot.add(housing)
-    rot = FIXTURE.axis("D")
+    rot = FIXTURE.axis(FIXTURE_ROTATION_AXIS)
     robot.add(
         _turntable(g),
         Joint(
-            "rotate_D",
+            f"rotate_{rot.letter}",
             "revolute",
             "housing",
             "turntable",
@@ -126,8 +137,8 @@ def build_fixture(g: FixtureGeometry, jaw_force_n: float) -> Robot:
             velocity=rot.max_speed,
         ),
     )
-    for axis, name, direction in JAWS:
-        spec = FIXTURE.axis(axis)
+    spec = FIXTURE.axis(FIXTURE_JAW_AXIS)
+    for _, name, direction in JAWS:
         jaw = Link(f"jaw_{name}", mass_kg=g.jaw_mass).solid(
             Box(
                 (g.jaw_thickness, g.jaw_width, g.jaw_height),
@@ -149,10 +160,26 @@ def build_fixture(g: FixtureGeometry, jaw_force_n: float) -> Robot:
                 ),
                 rpy_deg=(0.0, 0.0, direction),
                 axis=(1.0, 0.0, 0.0),
-                lower=0.0,
-                upper=spec.travel,
+                lower=-g.switch_overtravel,
+                upper=spec.travel + g.switch_overtravel,
                 effort=jaw_force_n,
                 velocity=spec.max_speed,
+            ),
+        )
+    for letter in FIXTURE_FINGER_AXES:
+        carriage = FIXTURE.axis(letter)
+        robot.add(
+            Link(f"fingers_{letter}", mass_kg=0.1),
+            Joint(
+                f"slide_{letter}",
+                "prismatic",
+                "turntable",
+                f"fingers_{letter}",
+                axis=(1.0, 0.0, 0.0),
+                lower=-g.switch_overtravel,
+                upper=carriage.travel + g.switch_overtravel,
+                effort=jaw_force_n,
+                velocity=carriage.max_speed,
             ),
         )
     return robot

@@ -284,7 +284,7 @@ class FakeFixture:
         self.world.fixture_rotation = degrees
 
     async def state(self) -> FixtureState:
-        return FixtureState((20.0, 20.0), self.rotation, self.clamped)
+        return FixtureState((20.0, 8.0, 8.0), self.rotation, self.clamped)
 
     async def stop(self) -> None:
         self.world.stops.append("fixture")

@@ -78,22 +78,22 @@ async def test_fixture_jaws_full_travel_in_two_and_a_half_seconds(empty_engine: 
     controller = DmcController(empty_engine.fixture, name="fixture")
     empty_engine.tickers.append(controller)
     jaw = FIXTURE.axis("A")
-    controller.execute("SH AC;JG -20000,,-20000;BG AC")
-    await _until(empty_engine, lambda: empty_engine.fixture.reverse_limit("A"), timeout_s=5.0)
-    controller.execute("ST AC")
+    # Closed: home is A's forward switch; the jaws open toward negative counts.
+    controller.execute(f"SH A;AC 10240000;DC 10240000;SP {jaw.max_speed_counts}")
+    controller.execute(f"JG {jaw.max_speed_counts};BG A")
+    await _until(empty_engine, lambda: empty_engine.fixture.forward_limit("A"), timeout_s=5.0)
     await empty_engine.run_for(0.2)
-    controller.execute(f"DP 0,,0;SP {jaw.max_speed_counts},,{jaw.max_speed_counts}")
-    controller.execute("AC 10000000,,10000000;DC 10000000,,10000000")
-    controller.execute(f"PA {jaw.travel_counts},,{jaw.travel_counts};BG AC")
+    closed = empty_engine.fixture.jaw_mm()
+    # Braked past the switch (0.2 mm, and the switch is seen up to a 1/240 s step late),
+    # well short of the hard stop 2 mm past it.
+    assert -0.5 < closed < 0.0
+    # Open past the full run: the reverse switch at its end stops the jaws.
+    controller.execute(f"PA {jaw.away_sign * (jaw.travel_counts + 10_000)};BG A")
     elapsed = await _until(
-        empty_engine,
-        lambda: (
-            min(empty_engine.fixture.jaw_mm("A"), empty_engine.fixture.jaw_mm("C"))
-            >= jaw.travel - 0.01
-        ),
-        timeout_s=5.0,
+        empty_engine, lambda: empty_engine.fixture.reverse_limit("A"), timeout_s=5.0
     )
     assert elapsed == pytest.approx(2.5, rel=0.03)
+    assert empty_engine.fixture.reverse_limit("A") and not empty_engine.fixture.forward_limit("A")
 
 
 async def test_joint_move_is_synchronised_at_the_slowest_axis(empty_engine: SimEngine) -> None:

@@ -19,7 +19,7 @@ import pytest
 from simcell_helpers import make_engine
 
 from drivers.devices.settings import FixtureSettings
-from drivers.galil.io_map import FIXTURE
+from drivers.galil.io_map import FIXTURE, FIXTURE_JAW_AXIS, FIXTURE_ROTATION_AXIS
 from drivers.galil.program import load_program
 from sim.engine import SimEngine
 from sim.galil.controller import DmcController
@@ -45,8 +45,10 @@ class Fixture:
         engine.tickers.append(self.controller)
         assert self.controller.download(list(load_program(PROGRAM).lines)) == b":"
         self.clamp_error = FixtureSettings().clamp_error_counts
-        open_counts = round(OPEN_MM * FIXTURE.axis("A").counts_per_unit)
-        self.controller.execute(f"OPEN={open_counts};CLAMPTE={self.clamp_error};ANGLE=0")
+        jaw = FIXTURE.axis(FIXTURE_JAW_AXIS)
+        open_counts = jaw.away_sign * round(OPEN_MM * jaw.counts_per_unit)
+        variables = f"OPEN={open_counts};FING=80000;CLAMPTE={self.clamp_error};ANGLE=0"
+        self.controller.execute(variables)
 
     async def run(self, label: str, output: int, sim_s: float) -> None:
         self.controller.execute(f"XQ {label}")
@@ -170,18 +172,18 @@ async def test_the_program_sees_the_jaws_blocked_on_the_clamped_shaft() -> None:
         fixture, _ = await clamped_shaft(engine)
         radius = engine.world.dims.shaft.base_diameter / 2
         meets = radius - engine.world.fixture_geometry.closed_half_gap
-        for axis in "AC":
-            # #FIXING stopped each pair on its error, the jaws where they met the base.
-            assert fixture.error(axis) > fixture.clamp_error
-            assert engine.fixture.jaw_mm(axis) == pytest.approx(meets, abs=0.2)
-            assert not engine.fixture.reverse_limit(axis)
-        at = {axis: engine.fixture.jaw_mm(axis) for axis in "AC"}
-        # Jogged on, the set-points run away and the jaws stay on the part.
-        fixture.controller.execute("JG -20000,,-20000;BG AC")
+        # #FIXING stopped A on its error, the jaws where they met the base, off the home
+        # (forward) switch.
+        assert fixture.error("A") > fixture.clamp_error
+        assert engine.fixture.jaw_mm() == pytest.approx(meets, abs=0.2)
+        assert not engine.fixture.forward_limit("A")
+        at = engine.fixture.jaw_mm()
+        # Jogged on (closing: toward A's forward switch), the set-point runs away and the
+        # jaws stay on the part.
+        fixture.controller.execute("JG 200000;BG A")
         await engine.run_for(0.5)
-        for axis in "AC":
-            assert engine.fixture.jaw_mm(axis) == pytest.approx(at[axis], abs=0.02)
-            assert fixture.error(axis) > 5 * fixture.clamp_error
+        assert engine.fixture.jaw_mm() == pytest.approx(at, abs=0.02)
+        assert fixture.error("A") > 5 * fixture.clamp_error
         assert engine.fixture.clamped_part == "shaft"
     finally:
         engine.close()
@@ -193,7 +195,7 @@ async def test_release_opens_the_jaws_and_the_shaft_stands_free_on_the_plate() -
         fixture, clamped = await clamped_shaft(engine)
         await fixture.run("#RELEASE", FIXTURE.outputs["released"], 3.0)
         assert engine.fixture.clamped_part is None
-        assert engine.fixture.jaw_mm("A") == pytest.approx(OPEN_MM, abs=0.05)
+        assert engine.fixture.jaw_mm() == pytest.approx(OPEN_MM, abs=0.05)
         await engine.run_for(0.5)
         # Free, the shaft stands on the plate again (it neither sank into it nor moved).
         assert off(clamped, in_plate(engine))[0] < 0.1
@@ -209,7 +211,7 @@ async def test_motors_off_release_the_clamped_shaft() -> None:
     engine = make_engine(None)
     try:
         fixture, _ = await clamped_shaft(engine)
-        fixture.controller.execute("MO AC")
+        fixture.controller.execute("MO A")
         assert await step_until(engine, lambda: engine.fixture.clamped_part is None, 0.5)
     finally:
         engine.close()
@@ -220,7 +222,8 @@ async def test_the_turntable_turns_the_clamped_shaft_with_it() -> None:
     try:
         fixture, clamped = await clamped_shaft(engine)
         before = engine.world.part_matrix("shaft")
-        fixture.controller.execute(f"ANGLE={90 * FIXTURE.axis('D').counts_per_unit}")
+        rotation = FIXTURE.axis(FIXTURE_ROTATION_AXIS)
+        fixture.controller.execute(f"ANGLE={90 * rotation.counts_per_unit}")
         await fixture.run("#ROTATE", FIXTURE.outputs["rotate_done"], 3.0)
         now = engine.world.part_matrix("shaft")
         turned = math.degrees(

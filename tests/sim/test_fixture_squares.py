@@ -7,7 +7,7 @@ import math
 import numpy as np
 from simcell_helpers import make_engine
 
-from drivers.galil.io_map import FIXTURE
+from drivers.galil.io_map import FIXTURE, FIXTURE_JAW_AXIS
 from drivers.rapid.irb140 import quat_from_matrix
 from plans.layout import load_layout
 from sim.engine import SimEngine
@@ -23,20 +23,20 @@ CENTRED_MM = 0.2
 async def clamp_leaning_shaft(engine: SimEngine, lean_deg: float) -> np.ndarray:
     w = engine.world
     g = w.fixture_geometry
-    counts_per_mm = FIXTURE.axis("A").counts_per_unit
+    jaw = FIXTURE.axis(FIXTURE_JAW_AXIS)
+    counts_per_mm = jaw.away_sign * jaw.counts_per_unit
     radius = w.dims.shaft.base_diameter / 2
     # Jaws open 0.5 mm beyond the base: they meet it within a few physics steps, before
     # gravity has stood the shaft up by itself.
-    for axis in "AC":
-        engine.fixture.command(axis, (radius - g.closed_half_gap + 0.5) * counts_per_mm, True)
+    opening = radius - g.closed_half_gap + 0.5
+    engine.fixture.command(FIXTURE_JAW_AXIS, opening * counts_per_mm, True)
     await engine.run_for(3.0)
     fx, fy, fz = engine.layout.fixture.position_mm
     plate = fz - g.jaw_height
     t = math.radians(lean_deg)
     lean = np.array([[1, 0, 0], [0, math.cos(t), -math.sin(t)], [0, math.sin(t), math.cos(t)]])
     w.add_part("shaft", "shaft", (fx, fy, plate + radius * math.sin(t)), quat_from_matrix(lean))
-    for axis in "AC":
-        engine.fixture.command(axis, 0, True)
+    engine.fixture.command(FIXTURE_JAW_AXIS, 0, True)
     await engine.run_for(1.0)
     assert engine.fixture.clamped_part == "shaft"
     return w.part_matrix("shaft")

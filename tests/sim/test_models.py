@@ -67,13 +67,14 @@ def test_fixture_jaws_sit_at_their_half_gap(empty_engine: SimEngine) -> None:
     w = empty_engine.world
     g = w.fixture_geometry
     centre = np.asarray(w.layout.fixture.position_mm)
-    for axis in ("A", "C"):
+    # Axis A drives all four jaws: both pairs sit at one half gap.
+    for pair in ("x", "y"):
         for sign in ("pos", "neg"):
-            jaw = w.link_matrix(w.fixture, w.fixture_links[f"jaw_{axis}_{sign}"])
+            jaw = w.link_matrix(w.fixture, w.fixture_links[f"jaw_{pair}_{sign}"])
             offset = jaw[:3, 3] - centre
             assert math.isclose(
                 math.hypot(offset[0], offset[1]),
-                g.half_gap(empty_engine.fixture.jaw_mm(axis)),
+                g.half_gap(empty_engine.fixture.jaw_mm()),
                 abs_tol=0.05,
             )
 

@@ -16,11 +16,12 @@ import pybullet as p
 import pytest
 from simcell_helpers import make_engine
 
-from drivers.galil.io_map import FIXTURE
+from drivers.galil.io_map import FIXTURE, FIXTURE_JAW_AXIS
 from sim import assembly_geometry as ag
 from sim.engine import SimEngine
 from sim.models.urdf import MM
 
+JAW = FIXTURE.axis(FIXTURE_JAW_AXIS)
 OPEN_MM = 45.0
 DROP_MM = 5.0
 """The shaft's tip this far above the gear's top when it is let go."""
@@ -36,16 +37,13 @@ async def _step_until(engine: SimEngine, predicate: Callable[[], bool], sim_s: f
 async def _clamp_gear_step_up(engine: SimEngine) -> float:
     """The small gear clamped step up on the plate; the plate's height (mm)."""
     w = engine.world
-    counts_per_mm = FIXTURE.axis("A").counts_per_unit
-    for axis in "AC":
-        engine.fixture.command(axis, OPEN_MM * counts_per_mm, True)
+    engine.fixture.command(JAW.letter, JAW.away_sign * OPEN_MM * JAW.counts_per_unit, True)
     await engine.run_for(3.0)
     fx, fy, fz = engine.layout.fixture.position_mm
     plate = fz - w.fixture_geometry.jaw_height
     w.add_part("small_gear", "small_gear", (fx + 1.0, fy, plate + 0.5), (1.0, 0.0, 0.0, 0.0))
     await engine.run_for(0.5)
-    for axis in "AC":
-        engine.fixture.command(axis, 0, True)
+    engine.fixture.command(JAW.letter, 0, True)
     assert await _step_until(engine, lambda: engine.fixture.clamped_part == "small_gear", 4.0)
     return plate
 
@@ -138,9 +136,7 @@ async def test_the_seated_gear_goes_with_the_shaft_when_it_is_turned_over() -> N
             physicsClientId=c,
         )
         p.changeConstraint(hand, maxForce=500.0, physicsClientId=c)
-        counts_per_mm = FIXTURE.axis("A").counts_per_unit
-        for axis in "AC":
-            engine.fixture.command(axis, OPEN_MM * counts_per_mm, True)
+        engine.fixture.command(JAW.letter, JAW.away_sign * OPEN_MM * JAW.counts_per_unit, True)
         assert await _step_until(engine, lambda: engine.fixture.clamped_part is None, 4.0)
         # Up clear of the fixture, then a half turn about a level axis, over 1.5 s.
         steps = 150

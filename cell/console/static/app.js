@@ -61,7 +61,9 @@ function renderCell() {
     : "");
   const f = cell?.fixture;
   text("fixture-state", f
-    ? `jaws (${num(f.jaw_positions_mm)}) mm, rotation ${Number(f.rotation_deg).toFixed(1)}°, ` +
+    // jaw_positions_mm: the jaws' opening (axis A), then the two finger pairs (C, D).
+    ? `jaws ${num(f.jaw_positions_mm.slice(0, 1))} mm, ` +
+      `fingers (${num(f.jaw_positions_mm.slice(1))}) mm, rotation ${Number(f.rotation_deg).toFixed(1)}°, ` +
       `${f.clamped ? "clamped" : "open"}`
     : "");
   let mode = "";

@@ -199,29 +199,29 @@ def _fixture_hooks(dmc: FakeDmc) -> None:
     async def init(d: FakeDmc) -> None:
         for n in (1, 2, 3, 4):
             d.outputs[n] = 0
-        d.positions.update(A=round(d.variables["OPEN"]), C=round(d.variables["OPEN"]), D=0)
+        fingers = round(d.variables["FING"])
+        d.positions.update(A=round(d.variables["OPEN"]), B=0, C=fingers, D=fingers)
         await d.message("PREFIXING DONE!")
         d.outputs[3] = 1
 
     async def fixing(d: FakeDmc) -> None:
         d.outputs[1] = d.outputs[2] = 0
-        d.positions.update(A=20000, C=20000)
-        d.errors.update(
-            A=-round(d.variables["CLAMPTE"]) - 50, C=-round(d.variables["CLAMPTE"]) - 80
-        )
+        # The jaws stop 20 mm open (A counts down as they open), pushing on closed.
+        d.positions.update(A=-200000)
+        d.errors.update(A=round(d.variables["CLAMPTE"]) + 50)
         await d.message("FIXING DONE!")
         d.outputs[1] = 1
 
     async def release(d: FakeDmc) -> None:
         d.outputs[1] = d.outputs[2] = 0
-        d.positions.update(A=round(d.variables["OPEN"]), C=round(d.variables["OPEN"]))
-        d.errors.update(A=0, C=0)
+        d.positions.update(A=round(d.variables["OPEN"]))
+        d.errors.update(A=0)
         await d.message("ASSEMBLY RELEASED!")
         d.outputs[2] = 1
 
     async def rotate(d: FakeDmc) -> None:
         d.outputs[4] = 0
-        d.positions["D"] = round(d.variables["ANGLE"])
+        d.positions["B"] = round(d.variables["ANGLE"])
         await d.message("ROTATE DONE")
         d.outputs[4] = 1
 
@@ -230,7 +230,7 @@ def _fixture_hooks(dmc: FakeDmc) -> None:
 
 @pytest.fixture
 async def fixture_peer() -> AsyncIterator[FakeDmc]:
-    dmc = FakeDmc(axes="ACD")
+    dmc = FakeDmc(axes="ABCD")
     _fixture_hooks(dmc)
     await dmc.start()
     yield dmc
@@ -250,18 +250,19 @@ async def test_fixture_cycle(fixture: GalilFixture, fixture_peer: FakeDmc) -> No
     assert isinstance(fixture, Fixture)
     await fixture.initialise()
     assert "#FIXING" in fixture_peer.program
-    assert fixture_peer.variables == {"OPEN": 45000.0, "CLAMPTE": 700.0}
+    # The jaws open toward negative counts (A homes at its forward switch), 10000 counts/mm.
+    assert fixture_peer.variables == {"OPEN": -450000.0, "FING": 80000.0, "CLAMPTE": 7000.0}
     state = await fixture.state()
-    assert state.jaw_positions_mm == (45.0, 45.0) and not state.clamped
+    assert state.jaw_positions_mm == (45.0, 8.0, 8.0) and not state.clamped
     await fixture.fix()
     state = await fixture.state()
-    assert state.jaw_positions_mm == (20.0, 20.0) and state.clamped
+    assert state.jaw_positions_mm == (20.0, 8.0, 8.0) and state.clamped
     await fixture.rotate(90.0)
     assert fixture_peer.variables["ANGLE"] == 9000.0
     assert (await fixture.state()).rotation_deg == 90.0
     await fixture.release()
     state = await fixture.state()
-    assert not state.clamped and state.jaw_positions_mm == (45.0, 45.0)
+    assert not state.clamped and state.jaw_positions_mm == (45.0, 8.0, 8.0)
     await fixture.stop()
     assert fixture_peer.received[-2:] == ["ST", "AB"]
 

@@ -90,7 +90,8 @@ async def test_grasp_on_air_in_the_emulator() -> None:
 @pytest.fixture
 async def fixture_on_part() -> AsyncIterator[tuple[GalilFixture, EmulatedGalil]]:
     # A 40 mm part between the jaws: each pair meets it 20 mm from home (closed).
-    contacts = [Contact(a, 20000, -1) for a in ("A", "C")]
+    # The part stops the jaws 20 mm open (A homes closed at its forward switch).
+    contacts = [Contact("A", -200_000, 1)]
     plant = KinematicPlant.for_controller(FIXTURE, contacts=contacts)
     async for emulated in _emulator(plant):
         fixture = GalilFixture(
@@ -107,18 +108,18 @@ async def test_fixture_cycle_in_the_emulator(
     fixture, _ = fixture_on_part
     await fixture.initialise()
     state = await fixture.state()
-    assert state.jaw_positions_mm == pytest.approx((45.0, 45.0), abs=0.01)
+    assert state.jaw_positions_mm == pytest.approx((45.0, 8.0, 8.0), abs=0.01)
     assert not state.clamped
     await fixture.fix()
     state = await fixture.state()
     assert state.clamped
-    assert state.jaw_positions_mm == pytest.approx((20.0, 20.0), abs=0.01)
+    assert state.jaw_positions_mm == pytest.approx((20.0, 8.0, 8.0), abs=0.01)
     await fixture.rotate(90.0)
     assert (await fixture.state()).rotation_deg == pytest.approx(90.0, abs=0.01)
     await fixture.release()
     state = await fixture.state()
     assert not state.clamped
-    assert state.jaw_positions_mm == pytest.approx((45.0, 45.0), abs=0.01)
+    assert state.jaw_positions_mm == pytest.approx((45.0, 8.0, 8.0), abs=0.01)
 
 
 def count_downloads(emulated: EmulatedGalil) -> list[int]:
@@ -178,6 +179,6 @@ async def test_a_fixture_holding_the_assembly_is_readied_as_it_is(
     assert len(stored) == (1 if lost_power else 0)
     state = await fixture.state()
     assert state.clamped
-    assert state.jaw_positions_mm == pytest.approx((20.0, 20.0), abs=0.01)
+    assert state.jaw_positions_mm == pytest.approx((20.0, 8.0, 8.0), abs=0.01)
     await fixture.rotate(90.0)  # the program's labels are there
     assert (await fixture.state()).rotation_deg == pytest.approx(90.0, abs=0.01)

@@ -33,7 +33,8 @@ GRIP = [
     'MG "gripped"',
     "EN",
 ]
-CLAMP = ["#CLAMP", "SP 10000,10000", "PA 4000,4000", "BG AB", "AM AB", "EN"]
+# The fixture's jaws (A) open 0.4 mm (A counts down as they open), the turntable (B) turns.
+CLAMP = ["#CLAMP", "SP 10000,10000", "PR -4000,4000", "BG AB", "AM AB", "EN"]
 
 SCHEDULE: dict[int, list[tuple[str, str]]] = {
     0: [("gripper", "XQ #GRIP")],
@@ -95,7 +96,8 @@ async def test_a_program_over_the_bus_lands_where_the_in_process_cell_lands(
             assert expected.done and got.done, (step, line)
             assert got.reply == expected.reply, (step, line)
         moved = encoders(reference)
-        assert moved[0] > 150 and moved[4] > 3000  # the fingers and the jaws did move
+        # The fingers and the jaws did move (the jaws from their 10 mm start, -100000).
+        assert moved[0] > 150 and moved[4] < -103_000
         for role in ("gripper", "fixture"):  # both ticked on the last step: caught up
             assert devices[role].controller.time == ref[role].time
             assert devices[role].controller.variables == ref[role].variables

@@ -82,8 +82,8 @@ async def test_the_mirror_renders_the_worlds_frames(
     move = asyncio.ensure_future(e.arm.move_abs_joints(POS1))
     e.gripper.command("A", 4000, True)
     e.gripper.command("D", 6000, True)
-    e.fixture.command("A", 20000, True)
-    e.fixture.command("D", 9000, True)
+    e.fixture.command("A", -200000, True)  # 20 mm open: A counts down as the jaws open
+    e.fixture.command("B", 9000, True)
     overview_before = _render(mirror.client, OVERVIEW)
     await _run_until(e, move, 1.0)
     assert e.gripper.finger_mm("A") > 30.0 and e.fixture.rotation_deg() > 80.0

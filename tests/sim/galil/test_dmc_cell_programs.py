@@ -17,7 +17,7 @@ FINGER_TRAVEL = GRIPPER.axis("A").travel_counts
 FINGER_SPEED = GRIPPER.axis("A").max_speed_counts
 JAW_TRAVEL = FIXTURE.axis("A").travel_counts
 JAW_SPEED = FIXTURE.axis("A").max_speed_counts
-JAW_RAMP = 1_024_000
+JAW_RAMP = 10_240_000
 """AC and DC of the jaws in fixture.dmc, counts/s^2."""
 
 
@@ -145,55 +145,60 @@ def test_gripper_pregrasp_leaves_a_finger_resting_on_its_home_switch() -> None:
 
 
 def _fixture() -> Rig:
-    start = {"A": 30000.0, "C": 10000.0, "D": 0.0}
+    # Power-up: jaws 3 mm open (A counts down as they open), finger pairs 1 mm out.
+    start = {"A": -30000.0, "B": 0.0, "C": 10000.0, "D": 10000.0}
     rig = _rig("fixture", start, [])
-    rig.ok("OPEN=40000;CLAMPTE=400;ANGLE=9000")
+    rig.ok("OPEN=-400000;FING=80000;CLAMPTE=7000;ANGLE=9000")
     _run(rig, "INIT", 3, 10.0)
     assert rig.texts() == ["PREFIXING DONE!"]
-    assert rig.ok("TP A") == " 40000"
-    assert rig.ok("TP C") == " 40000"
+    assert rig.ok("TP") == "-400000, 0, 80000, 80000"
     return rig
 
 
 def test_fixture_full_jaw_travel_takes_two_and_a_half_seconds() -> None:
     # Jaws closed at home: #INIT's pre-open move to OPEN is then the whole 50 mm run.
-    rig = _rig("fixture", {"A": 0.0, "C": 0.0, "D": 0.0}, [])
-    rig.ok(f"OPEN={JAW_TRAVEL};CLAMPTE=700")
+    rig = _rig("fixture", {"A": 0.0, "B": 0.0, "C": 0.0, "D": 0.0}, [])
+    rig.ok(f"OPEN={-JAW_TRAVEL};FING={JAW_TRAVEL};CLAMPTE=7000")
     took = _run(rig, "INIT", 3, 10.0)
     assert took == pytest.approx(2.5, rel=0.02)
-    assert rig.plant.position("A") == JAW_TRAVEL
-    assert rig.plant.position("C") == JAW_TRAVEL
+    assert [rig.plant.position(a) for a in "ACD"] == [-JAW_TRAVEL, JAW_TRAVEL, JAW_TRAVEL]
+    # Each at the switch at the far end of its run: A's reverse, C's and D's forward.
+    assert rig.plant.reverse_limit("A") and rig.plant.forward_limit("C")
 
 
-def test_fixture_init_homes_and_pre_opens() -> None:
+def test_fixture_init_homes_a_forward_and_c_d_reverse() -> None:
     rig = _fixture()
-    # Zero is where the jaws stopped after braking past their home switches.
+    # Zero is where each axis stopped after braking past its home switch: A past its
+    # forward switch (home = jaws closed), C and D past their reverse switches.
+    # Within the counts one 1 ms tick covers at speed: the switch is seen a tick late.
     braking = JAW_SPEED**2 / (2 * JAW_RAMP)
-    assert rig.plant.position("A") == pytest.approx(40000.0 - braking, abs=25.0)
-    assert rig.plant.position("C") == pytest.approx(40000.0 - braking, abs=25.0)
+    tick = JAW_SPEED * 0.001
+    assert rig.plant.position("A") == pytest.approx(-400000.0 + braking, abs=tick)
+    assert rig.plant.position("C") == pytest.approx(80000.0 - braking, abs=tick)
+    assert rig.plant.position("D") == pytest.approx(80000.0 - braking, abs=tick)
+    assert rig.plant.position("B") == 0.0
 
 
-def test_fixture_fixing_clamps_on_the_part_by_position_error() -> None:
-    # A 60 mm part: each jaw meets it 30 mm from its closed home.
+def test_fixture_fixing_clamps_with_a_alone_by_position_error() -> None:
+    # A 70 mm part: each jaw meets it 30 mm from its closed home (A closes toward +).
     rig = _fixture()
-    # The arm presents the part between the open jaws.
-    contacts = [Contact("A", 30000.0, -1), Contact("C", 30000.0, -1)]
-    rig.plant.contacts.extend(contacts)
+    rig.plant.contacts.append(Contact("A", -300000.0, 1))
     took = _run(rig, "FIXING", 1, 5.0)
     # Travel to the part (zero is where #INIT's homing braked past the switch; the ramp
     # costs half its duration), the error building up to CLAMPTE, then braking.
-    distance = 40000 - JAW_SPEED**2 / (2 * JAW_RAMP) - 30000
+    distance = 400000 - JAW_SPEED**2 / (2 * JAW_RAMP) - 300000
     expected = distance / JAW_SPEED + JAW_SPEED / (2 * JAW_RAMP)
-    expected += 400 / JAW_SPEED + JAW_SPEED / JAW_RAMP
+    expected += 7000 / JAW_SPEED + JAW_SPEED / JAW_RAMP
     assert took == pytest.approx(expected, abs=0.01)
     assert rig.texts()[-1] == "FIXING DONE!"
-    assert rig.plant.position("A") == 30000.0
-    assert rig.plant.position("C") == 30000.0
+    assert rig.plant.position("A") == -300000.0
+    assert [rig.number(f"_TP{a}") for a in "CD"] == [80000.0, 80000.0], "A clamps alone"
     # The servo keeps pushing: the clamping force is the position error.
-    assert rig.number("@ABS[_TEA]") > 400
+    assert rig.number("@ABS[_TEA]") > 7000
     _run(rig, "RELEASE", 2, 5.0)
     assert rig.texts()[-1] == "ASSEMBLY RELEASED!"
     assert rig.controller.output(1) == 0
+    assert rig.ok("TP") == "-400000, 0, 80000, 80000"
 
 
 def test_fixture_fixing_without_a_part_never_reports_fixed() -> None:
@@ -201,28 +206,31 @@ def test_fixture_fixing_without_a_part_never_reports_fixed() -> None:
     rig.ok("XQ #FIXING")
     rig.run(JAW_TRAVEL / JAW_SPEED + 1.0)
     assert rig.controller.output(1) == 0
-    assert rig.plant.reverse_limit("A")
+    assert rig.plant.forward_limit("A")
     assert rig.controller.thread_running(0)
 
 
 def test_fixture_jaws_against_their_home_stops_are_not_clamped() -> None:
-    # Closing on nothing, a jaw brakes past its home switch into the hard stop, and the
-    # error left over can exceed CLAMPTE: a jaw on its home switch holds no part.
+    # Closing on nothing, the jaws brake past their home switch into the hard stop, and
+    # the error left over can exceed CLAMPTE: jaws on their home switch hold no part.
     rig = _fixture()
-    rig.plant.overtravel.update(A=0.0, C=0.0)
-    rig.ok("CLAMPTE=50")
+    # CLAMPTE above the 200 counts a free jaw lags here (one 1 ms tick at speed), below
+    # the 1953 counts of braking from speed.
+    rig.plant.overtravel.update(A=0.0)
+    rig.ok("CLAMPTE=1000")
     rig.ok("XQ #FIXING")
     rig.run(JAW_TRAVEL / JAW_SPEED + 1.0)
-    assert rig.number("@ABS[_TEA]") > 50
+    assert rig.number("@ABS[_TEA]") > 1000
     assert rig.controller.output(1) == 0
     assert rig.controller.thread_running(0)
 
 
-def test_fixture_rotate() -> None:
+def test_fixture_rotate_turns_b() -> None:
     rig = _fixture()
     took = _run(rig, "ROTATE", 4, 5.0)
     assert took == pytest.approx(9000 / 36000 + 36000 / 360000, abs=0.02)
-    assert rig.number("_TPD") == 9000.0
+    assert rig.number("_TPB") == 9000.0
+    assert rig.ok("TP ACD") == "-400000, 80000, 80000"
     rig.ok("XQ #EN")
     rig.run(0.01)
-    assert rig.ok("MG _MOA, _MOC, _MOD") == " 1.0000 1.0000 1.0000"
+    assert rig.ok("MG _MOA, _MOB, _MOC, _MOD") == " 1.0000 1.0000 1.0000 1.0000"

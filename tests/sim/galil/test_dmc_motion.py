@@ -33,9 +33,12 @@ def test_fixture_jaw_full_travel_takes_two_and_a_half_seconds() -> None:
     plant = KinematicPlant.for_controller(FIXTURE)
     controller = DmcController(plant, name="fixture")
     rig = Rig(plant, controller)
-    # Full travel in 2.5 s needs ramps much shorter than the 2.5 s at speed.
-    rig.ok(f"SP {jaw.max_speed_counts};AC 4000000;DC 4000000;PA {jaw.travel_counts}")
+    # Full travel in 2.5 s needs ramps much shorter than the 2.5 s at speed. The jaws home
+    # closed at the forward switch and open toward negative counts.
+    target = jaw.away_sign * jaw.travel_counts
+    rig.ok(f"SP {jaw.max_speed_counts};AC 10240000;DC 10240000;PA {target}")
     assert _move_time(rig, "A") == pytest.approx(2.5, rel=0.02)
+    assert rig.plant.position("A") == target == -500_000
 
 
 def test_profile_accelerates_cruises_and_decelerates(rig: Rig) -> None:
@@ -141,8 +144,9 @@ def test_mo_during_motion_stops_the_profile(rig: Rig) -> None:
 
 
 def test_unfitted_axis_shows_position_error_when_commanded() -> None:
-    plant = KinematicPlant.for_controller(FIXTURE)
-    rig = Rig(plant, DmcController(plant, name="fixture"))
+    # A controller with B not fitted (the cell's two controllers use all four axes).
+    plant = KinematicPlant(dict.fromkeys("ACD", 10_000.0))
+    rig = Rig(plant, DmcController(plant, name="three-axis"))
     rig.ok("PR ,1000;BG B")
     rig.run(0.5)
     assert rig.number("_TPB") == 0.0

@@ -10,78 +10,49 @@ listings imply:
   and D home at their reverse limits (#INIT's `IF (_LFA=1);BG A;ENDIF`, `IF (_LRB=1)...`);
   B and C close toward positive counts, D is jogged negative by #START3; the tactile pads
   of A, B and C are inputs 1, 2 and 3 (#START2, #START3);
-- fixture: jaw A homes at its forward limit, C and D at their reverse limits (#INIT's
-  `JG spd,,-spd,-spd`); A clamps toward its forward limit (#FIXING's `JGA=70000`).
+- fixture: the cell's own wiring (`drivers.galil.io_map.FIXTURE`, which the emulated
+  fixture and FlexCell's fixture.dmc follow): jaw A homes at its forward limit, C and D at
+  their reverse limits (#INIT's `JG spd,,-spd,-spd`); A clamps toward its forward limit
+  (#FIXING's `JGA=70000`); 50 mm runs at 10000 counts/mm. Hard stops 5 mm past the
+  switches (`KinematicPlant.for_controller`): room to brake from the 70000 counts/s jog at
+  the power-up DC of 256000 counts/s^2 (9570 counts).
 
-Where the listings say nothing, the rig assumes (and says so here):
-
-- the counts between each axis' two switches (TRAVEL below): enough for every move the
-  listings make from home (the gripper's largest pregrasp is 16000 counts, the fixture's
-  jaw opens 500000 counts, and again 500000 from where it clamped);
-- where a part stops a finger or a jaw (the contacts below), and that the fixture's jaw A
-  has no tactile input (#FIXING watches only its position error);
-- hard stops 1000 (gripper) and 20000 (fixture) counts beyond the switches: room for an axis
-  to brake from the listings' jog speeds at the power-up DC of 256000 counts/s^2.
+Where the listings say nothing, the gripper rig assumes (and says so here): the counts
+between each axis' two switches (TRAVEL below), enough for every move the listing makes
+from home (its largest pregrasp is 16000 counts); hard stops 1000 counts beyond the
+switches. For both: where a part stops a finger or a jaw (the contacts below), and that the
+fixture's jaw A has no tactile input (#FIXING watches only its position error).
 """
 
 from __future__ import annotations
 
-import re
-from collections.abc import Sequence
-from pathlib import Path
-
 import pytest
 from dmc_rig import Rig
+from thesis_listing import (
+    FIXTURE_FIXES,
+    GRIPPER_FIXES,
+    LISTINGS,
+    RENAMES,
+    SHARED_LISTINGS,
+    listing,
+)
 
 from drivers.galil import program as dmc_program
 from drivers.galil.client import GalilClient
+from drivers.galil.io_map import FIXTURE
 from sim.galil import errors
 from sim.galil.controller import DmcController
 from sim.galil.kinematic_plant import Contact, KinematicPlant
 from sim.galil.server import GalilServer
 
-HERE = Path(__file__).resolve().parent
-LISTINGS = HERE / "thesis"
-SHARED_LISTINGS = HERE.parents[2].parent / "shared" / "thesis"
 STEP = 0.002
 
 GRIPPER_TRAVEL = 20_000.0
 GRIPPER_START = {"A": 12_000.0, "B": 6_000.0, "C": 6_000.0, "D": 6_000.0}
-FIXTURE_TRAVEL = {"A": 1_200_000.0, "C": 200_000.0, "D": 200_000.0}
-FIXTURE_START = {"A": 700_000.0, "C": 50_000.0, "D": 50_000.0}
-
-Edit = tuple[str, str, str]
-"""(pattern, replacement, why): one change to a listing, as a regular expression."""
-
-RENAMES: list[Edit] = [
-    # "#3" and "#4" are not labels: a label is # and a letter, then up to 6 letters or
-    # digits; FlexCell's download refuses them, as does the controller (error 61).
-    (r"#3\b", "#G2", "a label starts with a letter"),
-    (r"#4\b", "#G3", "a label starts with a letter"),
-]
-GRIPPER_FIXES: list[Edit] = [
-    # Galil's user manual (DMC-13X8, ch. 7 "Operands", the DMC language the DMC-21x3 speaks):
-    # "Operands can be used in an expression and assigned to a programmable variable, but
-    # they cannot be assigned a value. For example: _GNX=2 is invalid."
-    (r"(?m)^_AL[A-D]=0\n", "", "an operand cannot be assigned a value"),
-]
-FIXTURE_FIXES: list[Edit] = [
-    # `JP#FIXING` runs `BGA` again while A jogs: TC1 "21 Begin not valid while running"
-    # (Galil's TC error list) stops the thread. The fix waits on a label of its own.
-    (
-        r"(?m)^JP#FIXING,_TEA<1000$",
-        "#FIXWT;JP#FIXWT,_TEA<1000",
-        "BG of a moving axis is error 21",
-    ),
-]
-
-
-def listing(name: str, edits: Sequence[Edit] = ()) -> str:
-    text = (LISTINGS / name).read_text(encoding="ascii")
-    for pattern, replacement, why in edits:
-        text, count = re.subn(pattern, replacement, text)
-        assert count, f"{name}: nothing to change for {why!r}"
-    return text
+FIXTURE_START = {"A": -200_000.0, "B": 0.0, "C": 50_000.0, "D": 50_000.0}
+"""Power-up: jaws 20 mm open, finger pairs 5 mm out, every axis off its switches."""
+JOG_BRAKING = 70_000.0**2 / (2 * 256_000.0)
+"""Counts #INIT's homing jog runs past a switch, braking at the power-up DC."""
 
 
 def make_rig(plant: KinematicPlant) -> Rig:
@@ -97,7 +68,7 @@ def gripper_rig() -> Rig:
 
 
 def fixture_rig() -> Rig:
-    return make_rig(KinematicPlant(FIXTURE_TRAVEL, start=FIXTURE_START, overtravel=20_000.0))
+    return make_rig(KinematicPlant.for_controller(FIXTURE, start=FIXTURE_START))
 
 
 async def gripper_with_program() -> Rig:
@@ -305,36 +276,63 @@ async def fixture() -> Rig:
 async def test_fixture_init_homes_then_pre_opens_and_sets_output_3(fixture: Rig) -> None:
     set_outputs(fixture, 5)
     run_to_message(fixture, "INIT", "INITIALISATION DONE")
+    # Homed: A on its forward switch (jaws closed), C and D on their reverse switches, each
+    # a braking distance past it, zeroed there.
     assert fixture.ok("MG _LFA, _LRC, _LRD") == " 0.0000 0.0000 0.0000"
     assert positions(fixture, "ACD") == [0.0, 0.0, 0.0]
+    assert at(fixture.plant.position("A"), JOG_BRAKING, 150.0)
+    assert at(fixture.plant.position("C"), -JOG_BRAKING, 150.0)
     fixture.run_until(lambda: not fixture.controller.thread_running(0), 60.0, dt=STEP)
     assert fixture.texts() == ["INITIALISATION DONE", "PREFIXING DONE!"]
     assert positions(fixture, "ACD") == [-500_000.0, 80_000.0, 80_000.0]
+    # The jaws 50 mm open, just short of their reverse switch by the homing's braking.
     assert fixture.ok("MG _LFA, _LRA, _LRC, _LFC") == " 1.0000 1.0000 1.0000 1.0000"
+    assert at(fixture.plant.position("A"), -500_000.0 + JOG_BRAKING, 150.0)
     # #CB cleared outputs 1-5, then SB 3; #EN turned the motors off.
     assert outputs(fixture, 5) == [0, 0, 1, 0, 0]
     assert fixture.ok("MG _MOA, _MOC, _MOD") == " 1.0000 1.0000 1.0000"
+    assert fixture.number("_TPB") == 0.0, "the listing never moves B, the rotation"
 
 
 async def test_fixture_fixing_clamps_with_a_and_sets_output_1(fixture: Rig) -> None:
     run(fixture, "INIT")
-    # The part stops jaw A 200000 counts short of home (A closes toward its forward limit).
-    part = fixture.plant.position("A") + 300_000.0
+    # The part stops the jaws 30 mm short of home (A closes toward its forward limit).
+    part = fixture.plant.position("A") + 200_000.0
     fixture.plant.contacts.append(Contact("A", part, 1))
     assert run(fixture, "FIXING") == ["FIXING DONE!"]
-    assert at(fixture.number("_TPA"), -200_000.0)
+    assert at(fixture.number("_TPA"), -300_000.0)
     assert positions(fixture, "CD") == [80_000.0, 80_000.0]
     assert outputs(fixture, 3) == [1, 0, 1]
 
 
+async def test_fixture_fixing_on_nothing_closes_to_the_switch_and_waits(fixture: Rig) -> None:
+    # No part: A jogs closed until its forward switch stops it, braking within the room
+    # past the switch; the position error stays small, so the loop waits on `_TEA`.
+    run(fixture, "INIT")
+    fixture.messages.clear()
+    fixture.ok("XQ #FIXING")
+    fixture.run(500_000.0 / 70_000.0 + 2.0, dt=STEP)
+    assert fixture.controller.thread_running(0)
+    assert fixture.texts() == []
+    assert fixture.ok("MG _LFA") == " 0.0000"
+    assert at(fixture.number("_TPA"), 0.0, 150.0), "stopped where #INIT's homing did"
+    assert fixture.number("@ABS[_TEA]") < 1000
+    assert outputs(fixture, 3) == [0, 0, 1]
+
+
 async def test_fixture_release_opens_every_jaw_and_sets_output_2(fixture: Rig) -> None:
     run(fixture, "INIT")
-    fixture.plant.contacts.append(Contact("A", fixture.plant.position("A") + 300_000.0, 1))
+    fixture.plant.contacts.append(Contact("A", fixture.plant.position("A") + 200_000.0, 1))
     run(fixture, "FIXING")
+    fixture.plant.contacts.clear()  # the arm takes the assembly
     assert run(fixture, "RELEASE") == ["ASSEMBLY RELEASED!"]
-    a, c, d = positions(fixture, "ACD")
-    assert at(a, -700_000.0) and (c, d) == (160_000.0, 160_000.0)
-    assert fixture.ok("MG _LRA, _LFC, _LFD") == " 1.0000 1.0000 1.0000", "still inside the travel"
+    # A opens 500000 counts from where it clamped: past its 50 mm run, so its reverse
+    # switch stops it there (braking at the power-up DC from the power-up SP of 25000).
+    assert fixture.ok("MG _LRA") == " 0.0000"
+    braking = 25_000.0**2 / (2 * 256_000.0)
+    assert at(fixture.plant.position("A"), -500_000.0 - braking, 150.0)
+    assert positions(fixture, "CD") == [160_000.0, 160_000.0]
+    assert fixture.ok("MG _LFC, _LFD") == " 1.0000 1.0000", "still inside their run"
     assert outputs(fixture, 3) == [1, 1, 1]
     assert fixture.ok("MG _MOA, _MOC, _MOD") == " 1.0000 1.0000 1.0000"
 
