@@ -58,16 +58,14 @@ class ServoAxis:
     rotary: bool
     tuning: ServoTuning
     forward_switch_overtravel: float = 0.0
-    """How far past the end of travel the switch away from home sits (a rotary axis whose
-    last working position is its full travel must not stand on its switch there). Named for
-    the axes that home at reverse, where that switch is the forward one."""
+    """How far past the end of travel the switch away from home sits (the forward one unless
+    the axis homes forward; a rotary axis whose last working position is its full travel
+    must not stand on its switch there)."""
     setpoint_counts: float = 0.0
     servo_on: bool = True
     _position: float = field(default=0.0, init=False)
-    """Actual position in axis units (mm or deg) from home, read after each physics step.
-
-    The joint runs from home (0) away from it; the encoder counts away from home with the
-    axis' `away_sign`, so an axis homed at its forward switch counts negative."""
+    """Actual position in axis units (mm or deg) away from home, read after each physics
+    step; the joints count the same way."""
 
     def to_joint(self, units: float) -> float:
         return math.radians(units) if self.rotary else units * MM
@@ -81,25 +79,27 @@ class ServoAxis:
 
     @property
     def position_counts(self) -> float:
-        """The encoder reading: whole counts, as a quadrature encoder gives them."""
-        return float(round(self.spec.away_sign * self._position * self.spec.counts_per_unit))
+        """The encoder reading: whole counts, as a quadrature encoder gives them (positions
+        away from home take the axis' `away_sign`)."""
+        return float(self.spec.away_sign * round(self._position * self.spec.counts_per_unit))
 
     @property
-    def reverse_limit(self) -> bool:
-        return self._far_switch if self.spec.home_switch == "forward" else self._home_switch
-
-    @property
-    def forward_limit(self) -> bool:
-        return self._home_switch if self.spec.home_switch == "forward" else self._far_switch
-
-    @property
-    def _home_switch(self) -> bool:
+    def home_limit(self) -> bool:
         return self._position <= self.tuning.limit_tolerance
 
     @property
-    def _far_switch(self) -> bool:
+    def far_limit(self) -> bool:
+        """The switch at the other end of travel."""
         end = self.spec.travel + self.forward_switch_overtravel
         return self._position >= end - self.tuning.limit_tolerance
+
+    @property
+    def reverse_limit(self) -> bool:
+        return self.home_limit if self.spec.home_switch == "reverse" else self.far_limit
+
+    @property
+    def forward_limit(self) -> bool:
+        return self.far_limit if self.spec.home_switch == "reverse" else self.home_limit
 
     def start_at(self, client: int, body: int, units: float) -> None:
         for joint in self.joints:

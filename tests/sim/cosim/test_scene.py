@@ -85,8 +85,8 @@ async def test_the_mirror_renders_the_worlds_frames(
     a, d = GRIPPER.axis("A"), GRIPPER.axis("D")
     e.gripper.command("A", a.away_sign * 40.0 * a.counts_per_unit, True)
     e.gripper.command("D", 60.0 * d.counts_per_unit, True)
-    e.fixture.command("A", 20000, True)
-    e.fixture.command("D", 9000, True)
+    e.fixture.command("A", -200000, True)  # 20 mm open: A counts down as the jaws open
+    e.fixture.command("B", 9000, True)
     overview_before = _render(mirror.client, OVERVIEW)
     await _run_until(e, move, 1.0)
     assert e.gripper.finger_mm("A") > 30.0 and e.fixture.rotation_deg() > 80.0
