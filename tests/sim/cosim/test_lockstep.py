@@ -75,6 +75,7 @@ async def test_a_program_over_the_bus_lands_where_the_in_process_cell_lands(
             await flush(device)
         assert world.engine.steps == reference.steps
         assert encoders(world.engine) == encoders(reference)
+        start = encoders(reference)
         for role, program in (("gripper", GRIP), ("fixture", CLAMP)):
             assert ref[role].download(program) == b":"
             assert devices[role].controller.download(program) == b":"
@@ -97,7 +98,7 @@ async def test_a_program_over_the_bus_lands_where_the_in_process_cell_lands(
             assert got.reply == expected.reply, (step, line)
         moved = encoders(reference)
         # The fingers and the jaws did move (the jaws from their 10 mm start, -100000).
-        assert moved[0] > 150 and moved[4] < -103_000
+        assert abs(moved[0] - start[0]) > 150 and moved[4] < -103_000
         for role in ("gripper", "fixture"):  # both ticked on the last step: caught up
             assert devices[role].controller.time == ref[role].time
             assert devices[role].controller.variables == ref[role].variables
