@@ -6,7 +6,7 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from typing import Any
 
-from fastapi import FastAPI, Request
+from fastapi import Depends, FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
@@ -18,6 +18,7 @@ from cell.api.limits import BodyLimitMiddleware
 from cell.api.models import ErrorOut
 from cell.api.routes import admin, cell, commands, health, jobs, live, plans, session, ws
 from cell.api.services import Services
+from cell.api.strict_query import reject_unknown_query
 from cell.console.web import mount_console
 from cell.jobs.states import CommandRefused, UnknownCommand
 from cell.store.repository import NotFound, PromptClosed
@@ -77,7 +78,12 @@ def create_app(services: Services) -> FastAPI:
             allow_headers=["Authorization", "Content-Type"],
         )
     for module in (plans, jobs, commands, cell, health, admin, ws, live, session):
-        app.include_router(module.router, prefix=PREFIX, responses=ERRORS)
+        app.include_router(
+            module.router,
+            prefix=PREFIX,
+            responses=ERRORS,
+            dependencies=[Depends(reject_unknown_query)],
+        )
 
     # Starlette's HTTPException (FastAPI's derives from it): also the router's 404/405.
     @app.exception_handler(HTTPException)

@@ -37,6 +37,15 @@ async def test_no_token_is_401_with_a_clear_body(client: httpx.AsyncClient) -> N
     assert bad.json() == {"error": "unauthorized", "detail": "the token is not valid"}
 
 
+async def test_an_unknown_query_parameter_is_refused_by_name(client: httpx.AsyncClient) -> None:
+    assert (await client.get("/api/v1/jobs?limit=5", headers=auth("viewer"))).status_code == 200
+    response = await client.get("/api/v1/jobs?limt=5&offset=0", headers=auth("viewer"))
+    assert response.status_code == 422
+    assert response.json()["problems"] == ["query.limt: unknown query parameter"]
+    events = await client.get("/api/v1/jobs/x/events?after=3", headers=auth("viewer"))
+    assert events.json()["problems"] == ["query.after: unknown query parameter"]
+
+
 async def test_viewer_reads_but_may_not_command(client: httpx.AsyncClient) -> None:
     assert (await client.get("/api/v1/jobs", headers=auth("viewer"))).status_code == 200
     response = await client.post(
