@@ -23,6 +23,7 @@ from collections.abc import Callable
 import httpx
 import structlog
 
+from drivers.rapid.speeddata import FLEXCELL_SPEED
 from sim.cell import SimCell
 from sim.cosim.camera_device import CameraDevice
 from sim.cosim.scene import SceneMirror, SceneState, capture, decode, encode
@@ -49,7 +50,7 @@ async def _grab_ms(http: httpx.AsyncClient) -> float:
 async def _run(frames: int) -> dict[str, float]:
     settings = SimSettings(speed="max", ports=PortSettings(rapid=0, gripper=0, fixture=0, camera=0))
     async with SimCell(settings, builtin_scenario("plain"), seed=3) as cell:
-        await cell.engine.arm.move_abs_joints(POS1)
+        await cell.engine.arm.move_abs_joints(POS1, FLEXCELL_SPEED)
         world = cell.engine.world
         state = capture(world, cell.engine.now)
         text = json.dumps(encode(state))

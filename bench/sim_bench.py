@@ -18,6 +18,7 @@ import time
 
 import structlog
 
+from drivers.rapid.speeddata import FLEXCELL_SPEED
 from plans.layout import load_layout
 from sim.camera import SimCamera, camera_intrinsics
 from sim.engine import SimEngine
@@ -47,7 +48,7 @@ async def _arm_motion_speed(
         async def shuttle() -> None:
             k = 0
             while True:
-                await engine.arm.move_abs_joints(POSES[k % 2])
+                await engine.arm.move_abs_joints(POSES[k % 2], FLEXCELL_SPEED)
                 k += 1
 
         task = asyncio.create_task(shuttle())

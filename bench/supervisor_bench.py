@@ -7,8 +7,11 @@ Two runs of the shaft-gear-pin job in the emulated cell (plain scenario), throug
 `flexcell demo` does:
 
 1. quiet: the job alone. Every device call and every vision call is timed on the sim
-   clock. The lower bound is the sum of device busy time: the emulator moves every axis at
-   its data-sheet speed, so that is how long the motions themselves take; the
+   clock. The lower bound is the sum of device busy time: for the arm, each motion planned
+   from the joints it started at to those it ended at with the IRB 140's profiles
+   (`drivers.rapid.profile`, acceleration-limited at the speed data the server program
+   gives the instruction), so the bound is what the motions themselves take on a real
+   IRC5; for the gripper and the fixture, their calls' measured sim time. The
    orchestration overhead is the cycle's sim time spent neither in a device call nor in
    vision. Grasping with the planned preshape is compared with closing from fully open,
    measured on the same grasps: from fully open the fingers travel the preshape's course as
@@ -63,7 +66,12 @@ from cell.settings import ApiToken, fresh_token, load_settings
 from cell.store.bus import EventBus
 from cell.supervisor.devices import CellDevices
 from cell.supervisor.ports import CrossHole, Detection, PartFinder, PlacementCheck, View
+from drivers.rapid import irb140, profile
+from drivers.rapid.irb140 import Joints
+from drivers.rapid.protocol import ServerProgram
+from drivers.rapid.speeddata import instruction_speed
 from plans.model import Operation, Part
+from sim.settings import ArmPlantSettings
 
 TARGETS = {
     "cycle_vs_bound": 1.10,
@@ -79,20 +87,58 @@ class Call:
     device: str
     method: str
     sim_s: float
+    bound_s: float
+    """The least the call can take: the planned motion for the arm, else as measured."""
+
+
+JOINT_MOTIONS = frozenset({"move_joints", "home", "initialise"})
+LINEAR_MOTIONS = frozenset({"move_linear", "move_linear_to_joints"})
+
+
+def planned_arm_s(
+    method: str, start: Joints | None, end: Joints | None, server: ServerProgram
+) -> float | None:
+    """How long the IRB 140 takes for this motion with the profiles the emulator runs (None
+    when the call is no motion or its end points are unknown)."""
+    if start is None or end is None:
+        return None
+    if method in JOINT_MOTIONS:
+        return profile.joint_move(start, end, instruction_speed(server, False)).duration
+    if method not in LINEAR_MOTIONS:
+        return None
+    arm = ArmPlantSettings()
+    goal = irb140.forward(end)
+    path = profile.straight_path(
+        start,
+        goal.position_mm,
+        goal.quaternion,
+        step_mm=arm.path_step_mm,
+        step_deg=arm.path_step_deg,
+        max_joint_step_deg=arm.max_joint_step_deg,
+    )
+    return profile.linear_move(path, instruction_speed(server, True)).duration
 
 
 @dataclass
 class Recorder:
     clock: Callable[[], float]
+    server: ServerProgram
     calls: list[Call] = field(default_factory=list)
     vision_sim_s: float = 0.0
 
-    async def timed(self, device: str, method: str, call: Awaitable[Any]) -> Any:
+    async def timed(self, device: str, method: str, call: Awaitable[Any], inner: Any = None) -> Any:
         start = self.clock()
+        before = inner.last_joints if device == "arm" else None
         try:
             return await call
         finally:
-            self.calls.append(Call(device, method, self.clock() - start))
+            measured = self.clock() - start
+            planned = None
+            if device == "arm":
+                planned = planned_arm_s(method, before, inner.last_joints, self.server)
+            self.calls.append(
+                Call(device, method, measured, measured if planned is None else planned)
+            )
 
 
 class _Timed:
@@ -109,7 +155,8 @@ class _Timed:
             return value
 
         async def timed(*args: Any, **kwargs: Any) -> Any:
-            return await self._recorder.timed(self._device, name, value(*args, **kwargs))
+            call = value(*args, **kwargs)
+            return await self._recorder.timed(self._device, name, call, self._inner)
 
         return timed
 
@@ -419,7 +466,7 @@ async def run(
     wall_start = time.perf_counter()
     async with contextlib.AsyncExitStack() as stack:
         sim, settings = await stack.enter_async_context(embedded_sim(settings))
-        recorder = Recorder(lambda: sim.now)
+        recorder = Recorder(lambda: sim.now, settings.devices.arm.rapid.server)
         real = build_devices(settings)
         devices = CellDevices(
             arm=_Timed(real.arm, "arm", recorder),
@@ -477,7 +524,11 @@ async def run(
         job = (await client.get(f"/api/v1/jobs/{job_id}")).json()
         truth_ok = (await sim.assembly_report()).ok
     wall = time.perf_counter() - wall_start
-    busy = sum(c.sim_s for c in recorder.calls if c.device in ("arm", "gripper", "fixture"))
+    devices = [c for c in recorder.calls if c.device in ("arm", "gripper", "fixture")]
+    busy = sum(c.bound_s for c in devices)
+    in_calls = sum(c.sim_s for c in devices)
+    arm_moving = sum(c.sim_s for c in recorder.calls if c.device == "arm")
+    arm_planned = sum(c.bound_s for c in recorder.calls if c.device == "arm")
     camera = sum(c.sim_s for c in recorder.calls if c.device == "camera")
     grasp = sum(c.sim_s for c in recorder.calls if c.method == "grasp")
     preshape = sum(c.sim_s for c in recorder.calls if c.method == "preshape")
@@ -487,9 +538,11 @@ async def run(
         "assembly_ok": truth_ok,
         "cycle_sim_s": round(cycle, 2),
         "device_busy_sim_s": round(busy, 2),
+        "arm_calls_sim_s": round(arm_moving, 2),
+        "arm_planned_sim_s": round(arm_planned, 2),
         "camera_sim_s": round(camera, 2),
         "vision_sim_s": round(recorder.vision_sim_s, 2),
-        "overhead_sim_s": round(cycle - busy - camera - recorder.vision_sim_s, 2),
+        "overhead_sim_s": round(cycle - in_calls - camera - recorder.vision_sim_s, 2),
         "wall_s": round(wall, 1),
         "grasps": grasps,
         "grasp_preshaped_sim_s": round(grasp, 2),

@@ -17,8 +17,9 @@ import time
 from collections.abc import Sequence
 from typing import Protocol
 
-from drivers.rapid import irb140
+from drivers.rapid import irb140, profile
 from drivers.rapid.irb140 import Config, Joints, Quat, Vec3
+from drivers.rapid.speeddata import SpeedData
 
 
 class TargetError(Exception):
@@ -34,12 +35,16 @@ class ArmPlant(Protocol):
         """tool0 now: position mm, unit quaternion (w first), [cf1, cf4, cf6, cfx]."""
         ...
 
-    async def move_abs_joints(self, joints: Joints) -> None:
-        """MoveAbsJ: a synchronised joint move; returns when the arm has arrived."""
+    async def move_abs_joints(self, joints: Joints, speed: SpeedData) -> None:
+        """MoveAbsJ at this speed data: a synchronised joint move; returns when the arm has
+        arrived."""
         ...
 
-    async def move_linear(self, position_mm: Vec3, quaternion: Quat, config: Config) -> None:
-        """MoveL with tool0: a straight TCP path; returns when the arm has arrived.
+    async def move_linear(
+        self, position_mm: Vec3, quaternion: Quat, config: Config, speed: SpeedData
+    ) -> None:
+        """MoveL with tool0 at this speed data: a straight TCP path; returns when the arm has
+        arrived.
 
         FlexCellServer.mod runs with ConfL\\Off, so the arm ends in the joint solution
         reached continuously from where it starts; `config` is what the client sent and
@@ -48,7 +53,8 @@ class ArmPlant(Protocol):
         ...
 
     async def stop(self) -> None:
-        """Stop the motion in progress as fast as the arm allows (a no-op when at rest).
+        """Stop the motion in progress as fast as the arm allows, braking along its path
+        (a no-op when at rest).
 
         The interrupted `move_*` coroutine then returns with the arm at rest where it
         stopped; `stop` itself returns once the arm is at rest.
@@ -73,11 +79,11 @@ class PoseCache:
 class KinematicArm:
     """An ArmPlant without physics: exact forward/inverse kinematics, timed on the wall clock.
 
-    `time_scale` 0 makes every motion instant; 1 takes the IRB 140's synchronised move time
-    (linear moves: `irb140.linear_motion_time`). A stopped motion ends at the joint-space
-    interpolation of where it was, which is exact for MoveAbsJ and an approximation for
-    MoveL. Used by the emulator's unit tests and the drivers benchmark; the sim's PyBullet
-    arm is the plant with physics.
+    `time_scale` 0 makes every motion instant; 1 takes the profile's time (`profile.joint_move`
+    at the speed data; a MoveL is timed as the joint-space line between its ends). A stopped
+    motion ends at the joint-space interpolation of where it was in time, which ignores the
+    ramps and the braking distance. Used by the emulator's unit tests and the drivers
+    benchmark; the sim's PyBullet arm is the plant with physics.
     """
 
     def __init__(
@@ -85,11 +91,9 @@ class KinematicArm:
         joints: Sequence[float] = (0.0, 0.0, 0.0, 0.0, 90.0, 0.0),
         *,
         time_scale: float = 0.0,
-        tcp_speed_mm_s: float = 500.0,
     ) -> None:
         self._joints = irb140.check_joint_limits(joints)
         self.time_scale = time_scale
-        self.tcp_speed_mm_s = tcp_speed_mm_s
         self.motions = 0
         self.motion_started = asyncio.Event()
         """Set when a motion begins (and stays set): lets tests await a move in progress."""
@@ -104,35 +108,33 @@ class KinematicArm:
     def tcp_pose(self) -> tuple[Vec3, Quat, Config]:
         return self._pose.of(self._joints)
 
-    async def move_abs_joints(self, joints: Joints) -> None:
+    async def move_abs_joints(self, joints: Joints, speed: SpeedData) -> None:
         try:
             target = irb140.check_joint_limits(joints)
         except ValueError as exc:
             raise TargetError(str(exc)) from exc
-        duration = irb140.motion_time(self._joints, target) if self.time_scale > 0 else 0.0
-        await self._travel(target, duration)
+        await self._travel(target, speed)
 
-    async def move_linear(self, position_mm: Vec3, quaternion: Quat, config: Config) -> None:
+    async def move_linear(
+        self, position_mm: Vec3, quaternion: Quat, config: Config, speed: SpeedData
+    ) -> None:
         try:
             target = irb140.inverse(position_mm, quaternion, seed=self._joints)
         except ValueError as exc:
             raise TargetError(str(exc)) from exc
-        duration = (
-            irb140.linear_motion_time(self._joints, target, tcp_speed_mm_s=self.tcp_speed_mm_s)
-            if self.time_scale > 0
-            else 0.0
-        )
-        await self._travel(target, duration)
+        await self._travel(target, speed)
 
     async def stop(self) -> None:
         self._stop.set()
         await self._idle.wait()
 
-    async def _travel(self, target: Joints, duration_s: float) -> None:
+    async def _travel(self, target: Joints, speed: SpeedData) -> None:
         self.motions += 1
         self._stop.clear()
         self.motion_started.set()
-        seconds = duration_s * self.time_scale
+        seconds = 0.0
+        if self.time_scale > 0:
+            seconds = profile.joint_move(self._joints, target, speed).duration * self.time_scale
         if seconds <= 0.0:
             self._joints = target
             return

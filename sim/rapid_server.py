@@ -28,8 +28,8 @@ reach moves nothing, is logged in the controller's event log, and is answered wi
 current pose. A real controller stops the RAPID program with an error on the FlexPendant
 and never answers, so the client sees its reply time out (MotionOutcomeUnknown) and an
 operator must restart the program. The stock emulation stops its program there.
-Neither models the TCP limit that speed data puts on a MoveAbsJ: the plants run joint
-moves at the axes' max speeds (`motions` records the speed data each move was given).
+The plant runs every move at the speed data its instruction gives (`motions` records it):
+the TCP and orientation speeds cap joint moves as well as linear ones.
 """
 
 from __future__ import annotations
@@ -62,10 +62,11 @@ from drivers.rapid.protocol import (
     request_finished,
     show_bytes,
 )
+from drivers.rapid.speeddata import FLEXCELL_SPEED, SpeedData
 from drivers.settings import LOOPBACK, RAPID_PORT, StrictModel
 from sim import rapid_stock
 from sim.arm_plant import ArmPlant, TargetError
-from sim.rapid_stock import V500, ProgramError, SpeedData, StockProgram
+from sim.rapid_stock import ProgramError, StockProgram
 
 log = structlog.get_logger(__name__)
 
@@ -282,7 +283,7 @@ class RapidServer:
                 except ValueError as exc:
                     raise ProgramError(f"MoveAbsJ: {exc}") from exc
                 self.motions.append(Motion("MoveAbsJ", instruction.speed, True, data))
-                await self.plant.move_abs_joints(joints)
+                await self.plant.move_abs_joints(joints, instruction.speed)
                 return
             norm = math.sqrt(sum(q * q for q in instruction.quaternion))
             if abs(norm - 1.0) > self.settings.quaternion_tolerance:
@@ -293,7 +294,7 @@ class RapidServer:
             config = rapid_stock.configuration_of(instruction.robconf)
             assert config is not None
             unit = (q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
-            await self.plant.move_linear(instruction.position_mm, unit, config)
+            await self.plant.move_linear(instruction.position_mm, unit, config, instruction.speed)
             # ConfL\On: at a stop point the controller checks every axis's configuration.
             reached = irb140.configuration(self.plant.joints())
             if reached != config:
@@ -399,19 +400,21 @@ class RapidServer:
                 quaternion[3] / norm,
             )
             cfg = (config[0], config[1], config[2], config[3])
-            self.motions.append(Motion("MoveL", V500, False, data))
-            return lambda: self.plant.move_linear(position, unit, cfg)
+            self.motions.append(Motion("MoveL", FLEXCELL_SPEED, False, data))
+            return lambda: self.plant.move_linear(position, unit, cfg, FLEXCELL_SPEED)
         assert request.joints is not None
         try:
             joints = irb140.check_joint_limits(request.joints)
         except ValueError as exc:
             raise TargetError(str(exc)) from exc
         if request.known_type is MovementType.ABS_JOINTS:
-            self.motions.append(Motion("MoveAbsJ", V500, False, data))
-            return lambda: self.plant.move_abs_joints(joints)
+            self.motions.append(Motion("MoveAbsJ", FLEXCELL_SPEED, False, data))
+            return lambda: self.plant.move_abs_joints(joints, FLEXCELL_SPEED)
         pose = irb140.forward(joints)
-        self.motions.append(Motion("MoveL", V500, False, data))
-        return lambda: self.plant.move_linear(pose.position_mm, pose.quaternion, pose.config)
+        self.motions.append(Motion("MoveL", FLEXCELL_SPEED, False, data))
+        return lambda: self.plant.move_linear(
+            pose.position_mm, pose.quaternion, pose.config, FLEXCELL_SPEED
+        )
 
     async def _run_motion(
         self, motion: Callable[[], Awaitable[None]], data: bytes, reader: asyncio.StreamReader

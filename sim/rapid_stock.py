@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from drivers.rapid import irb140
 from drivers.rapid.compact import STOCK_MESSAGE_MAX
 from drivers.rapid.irb140 import Joints, Quat, Vec3
+from drivers.rapid.speeddata import STOCK_JOINT_SPEED, STOCK_LINEAR_SPEED, SpeedData
 
 UNDEFINED_MOVEMENT_TYPE = 4800
 """The listing's ErrLog number for a movement type other than 1-3."""
@@ -40,24 +41,11 @@ class ProgramError(Exception):
 
 
 @dataclass(frozen=True)
-class SpeedData:
-    """The speeddata of a move instruction (TCP mm/s, reorientation deg/s)."""
-
-    name: str
-    tcp_mm_s: float
-    orientation_deg_s: float
-
-
-V500 = SpeedData("v500", 500.0, 500.0)
-V1000 = SpeedData("v1000", 1000.0, 500.0)
-
-
-@dataclass(frozen=True)
 class JointMove:
     """MoveAbsJ jointpos1 (type 1)."""
 
     joints: tuple[float, ...]
-    speed: SpeedData = V1000
+    speed: SpeedData = STOCK_JOINT_SPEED
 
 
 @dataclass(frozen=True)
@@ -67,7 +55,7 @@ class LinearMove:
     position_mm: Vec3
     quaternion: tuple[float, float, float, float]
     robconf: tuple[float, float, float, float]
-    speed: SpeedData = V500
+    speed: SpeedData = STOCK_LINEAR_SPEED
 
 
 @dataclass(frozen=True)

@@ -41,10 +41,6 @@ class PhysicsSettings(StrictModel):
 
 
 class ArmPlantSettings(StrictModel):
-    linear_speed_mm_s: float = Field(
-        500.0, gt=0, description="TCP speed of linear moves (RAPID v500 in FlexCellServer.mod)"
-    )
-    orientation_speed_deg_s: float = Field(500.0, gt=0, description="reorientation speed, MoveL")
     path_step_mm: float = Field(2.0, gt=0, description="IK waypoint spacing on a linear path")
     path_step_deg: float = Field(1.0, gt=0, description="IK waypoint spacing in orientation")
     max_joint_step_deg: float = Field(

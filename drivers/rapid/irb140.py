@@ -1,4 +1,4 @@
-"""The ABB IRB 140's data: axis ranges and speeds, kinematics, configuration, move times.
+"""The ABB IRB 140's data: axis ranges, speeds and accelerations, kinematics, configuration.
 
 One place for the arm's numbers, used by the RAPID client (validation, timeouts), by the
 RAPID server emulator and by the PyBullet model.
@@ -37,23 +37,13 @@ Matrix = npt.NDArray[np.float64]
 AXIS_COUNT = 6
 
 
-@dataclass(frozen=True)
-class Axis:
-    number: int
-    name: str
-    min_deg: float
-    max_deg: float
-    max_speed_deg_s: float
-
-
-AXES: tuple[Axis, ...] = (
-    Axis(1, "rotation", -180.0, 180.0, 200.0),
-    Axis(2, "arm", -90.0, 110.0, 200.0),
-    Axis(3, "arm", -230.0, 50.0, 260.0),
-    Axis(4, "wrist", -200.0, 200.0, 360.0),
-    Axis(5, "bend", -120.0, 120.0, 360.0),
-    Axis(6, "turn", -400.0, 400.0, 450.0),
-)
+TCP_ACCELERATION_TIME_S = 0.15
+"""ABB's IRB 140 data sheet (product specification), performance: "acceleration time 0-1 m/s
+0.15 s". Not confirmed offline (no copy of the data sheet was at hand): the figure as it is
+commonly quoted. Its peak "TCP max acceleration 20 m/s^2" is not used for planning."""
+TCP_ACCELERATION_MM_S2 = 1000.0 / TCP_ACCELERATION_TIME_S
+"""The sustained TCP acceleration the data sheet's 0-1 m/s time implies (6.67 m/s^2, a third
+of its 20 m/s^2 peak): the path acceleration of a MoveL and the TCP cap of a joint move."""
 
 BASE_HEIGHT_MM = 352.0
 """Mounting surface to axis 2."""
@@ -65,6 +55,42 @@ UPPER_ARM_MM = 380.0
 """Axis 3 to the wrist centre (axes 4, 5, 6 intersect there)."""
 WRIST_TO_FLANGE_MM = 65.0
 """Wrist centre to the flange (tool0)."""
+
+
+def _arm_axis_accel(lever_mm: float) -> float:
+    """deg/s^2 of an arm axis: the sustained TCP acceleration at tool0's longest lever about
+    the axis, so no pose accelerates tool0 faster than the data sheet's figure."""
+    return math.degrees(TCP_ACCELERATION_MM_S2 / lever_mm)
+
+
+def _wrist_axis_accel(max_speed_deg_s: float) -> float:
+    """deg/s^2 of a wrist axis: its top speed in the data sheet's acceleration time (tool0 is
+    on or near the wrist axes, so the lever rule would give no bound)."""
+    return max_speed_deg_s / TCP_ACCELERATION_TIME_S
+
+
+@dataclass(frozen=True)
+class Axis:
+    number: int
+    name: str
+    min_deg: float
+    max_deg: float
+    max_speed_deg_s: float
+    max_accel_deg_s2: float
+    """Derived conservatively from the data sheet's TCP figures (`_arm_axis_accel`,
+    `_wrist_axis_accel`): ABB publishes no per-axis accelerations."""
+
+
+_REACH_MM = LOWER_ARM_MM + UPPER_ARM_MM + WRIST_TO_FLANGE_MM
+
+AXES: tuple[Axis, ...] = (
+    Axis(1, "rotation", -180.0, 180.0, 200.0, _arm_axis_accel(SHOULDER_OFFSET_MM + _REACH_MM)),
+    Axis(2, "arm", -90.0, 110.0, 200.0, _arm_axis_accel(_REACH_MM)),
+    Axis(3, "arm", -230.0, 50.0, 260.0, _arm_axis_accel(UPPER_ARM_MM + WRIST_TO_FLANGE_MM)),
+    Axis(4, "wrist", -200.0, 200.0, 360.0, _wrist_axis_accel(360.0)),
+    Axis(5, "bend", -120.0, 120.0, 360.0, _wrist_axis_accel(360.0)),
+    Axis(6, "turn", -400.0, 400.0, 450.0, _wrist_axis_accel(450.0)),
+)
 
 JOINT_LIMIT_TOLERANCE_DEG = 1e-6
 """Slack on the axis ranges for values produced by floating-point arithmetic."""

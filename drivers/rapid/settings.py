@@ -6,6 +6,7 @@ from pydantic import Field
 
 from drivers.rapid.compact import ORIENTATION_ERROR_DEG, POSITION_ERROR_MM
 from drivers.rapid.protocol import ServerProgram
+from drivers.rapid.speeddata import FLEXCELL_SPEED
 from drivers.settings import LOOPBACK, RAPID_PORT, StrictModel
 
 
@@ -46,10 +47,14 @@ class RapidSettings(StrictModel):
         5.0, ge=0, description="Added to every motion timeout (acceleration, settling)."
     )
     tcp_speed_mm_s: float = Field(
-        500.0, gt=0, description="Linear TCP speed of FlexCellServer.mod's speed data (v500)."
+        FLEXCELL_SPEED.tcp_mm_s,
+        gt=0,
+        description="Linear TCP speed of FlexCellServer.mod's speed data (v500).",
     )
     orientation_speed_deg_s: float = Field(
-        500.0, gt=0, description="Reorientation speed of the same speed data."
+        FLEXCELL_SPEED.orientation_deg_s,
+        gt=0,
+        description="Reorientation speed of the same speed data.",
     )
     quaternion_tolerance: float = Field(
         1e-3, gt=0, description="Allowed |norm - 1| of a target quaternion before it is refused."

@@ -17,6 +17,7 @@ from collections.abc import Iterable
 import structlog
 
 from drivers.rapid.irb140 import Config, Joints, Quat, Vec3
+from drivers.rapid.speeddata import SpeedData
 from sim.arm import PybulletArm
 from sim.arm_plant import PoseCache, TargetError
 from sim.cosim.connection import BusConnection, WorldLink
@@ -28,6 +29,7 @@ from sim.cosim.protocol import (
     MoveFailed,
     MoveLinear,
     ProtocolError,
+    Speed,
     StopArm,
 )
 from sim.settings import CosimSettings
@@ -73,9 +75,12 @@ class ArmService:
 
     def on_message(self, connection: BusConnection, message: Message) -> None:
         if isinstance(message, MoveAbsJoints):
-            self._spawn(connection, message.id, self.arm.move_abs_joints(message.joints))
+            move_j = self.arm.move_abs_joints(message.joints, SpeedData(*message.speed))
+            self._spawn(connection, message.id, move_j)
         elif isinstance(message, MoveLinear):
-            move = self.arm.move_linear(message.position, message.quaternion, message.config)
+            move = self.arm.move_linear(
+                message.position, message.quaternion, message.config, SpeedData(*message.speed)
+            )
             self._spawn(connection, message.id, move)
         elif isinstance(message, StopArm):
             self._spawn(connection, message.id, self.arm.stop())
@@ -134,17 +139,23 @@ class RemoteArm:
     def tcp_pose(self) -> tuple[Vec3, Quat, Config]:
         return self._pose.of(self._joints)
 
-    async def move_abs_joints(self, joints: Joints) -> None:
+    async def move_abs_joints(self, joints: Joints, speed: SpeedData) -> None:
         _finite(joints, "joint target")
         link = self._link
-        await self._motion(MoveAbsJoints(id=link.next_id(), joints=joints))
+        await self._motion(MoveAbsJoints(id=link.next_id(), joints=joints, speed=_speed(speed)))
 
-    async def move_linear(self, position_mm: Vec3, quaternion: Quat, config: Config) -> None:
+    async def move_linear(
+        self, position_mm: Vec3, quaternion: Quat, config: Config, speed: SpeedData
+    ) -> None:
         _finite(position_mm, "position")
         _finite(quaternion, "orientation")
         link = self._link
         request = MoveLinear(
-            id=link.next_id(), position=position_mm, quaternion=quaternion, config=config
+            id=link.next_id(),
+            position=position_mm,
+            quaternion=quaternion,
+            config=config,
+            speed=_speed(speed),
         )
         await self._motion(request)
 
@@ -159,6 +170,10 @@ class RemoteArm:
             raise RuntimeError(f"the world's arm failed a {request.op}: {reply.message}")
         assert isinstance(reply, Moved)
         self._joints = reply.joints
+
+
+def _speed(speed: SpeedData) -> Speed:
+    return (speed.name, speed.tcp_mm_s, speed.orientation_deg_s)
 
 
 def _finite(values: Iterable[float], what: str) -> None:

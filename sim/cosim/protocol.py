@@ -26,7 +26,7 @@ from typing import Annotated, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError
 
-PROTOCOL_VERSION = 1
+PROTOCOL_VERSION = 2
 HEADER_BYTES = 4
 
 Role = Literal["robot", "gripper", "fixture", "camera"]
@@ -118,10 +118,15 @@ class Engage(_Message):
     op: Literal["engage"] = "engage"
 
 
+Speed = tuple[str, float, float]
+"""RAPID speeddata (`drivers.rapid.speeddata.SpeedData`): name, TCP mm/s, reorientation deg/s."""
+
+
 class MoveAbsJoints(_Message):
     op: Literal["move_abs_joints"] = "move_abs_joints"
     id: int
     joints: Joints
+    speed: Speed
 
 
 class MoveLinear(_Message):
@@ -130,6 +135,7 @@ class MoveLinear(_Message):
     position: tuple[float, float, float]
     quaternion: tuple[float, float, float, float]
     config: tuple[int, int, int, int]
+    speed: Speed
 
 
 class StopArm(_Message):

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from drivers.galil.io_map import FIXTURE, GRIPPER
-from drivers.rapid import irb140
 from drivers.rapid.irb140 import quat_from_matrix
+from drivers.rapid.speeddata import V500
 from sim.arm_plant import TargetError
 from sim.engine import SimEngine
 from sim.galil.controller import DmcController
@@ -96,30 +96,9 @@ async def test_fixture_jaws_full_travel_in_two_and_a_half_seconds(empty_engine: 
     assert elapsed == pytest.approx(2.5, rel=0.03)
 
 
-async def test_joint_move_is_synchronised_at_the_slowest_axis(empty_engine: SimEngine) -> None:
-    arm = empty_engine.arm
-    start = np.array(arm.joints())
-    target = (60.0, 10.0, -20.0, 90.0, 45.0, 180.0)
-    elapsed = await _move_arm(empty_engine, arm.move_abs_joints(target))
-    expected = irb140.motion_time(tuple(start), target)
-    assert elapsed == pytest.approx(expected, abs=2 * empty_engine.world.dt)
-    assert np.allclose(arm.joints(), target)
-
-
-async def test_each_axis_at_its_max_speed(empty_engine: SimEngine) -> None:
-    arm = empty_engine.arm
-    for n, axis in enumerate(irb140.AXES):
-        start = list(arm.joints())
-        target = list(start)
-        target[n] = max(axis.min_deg, min(axis.max_deg, start[n] + 40.0))
-        elapsed = await _move_arm(empty_engine, arm.move_abs_joints(tuple(target)))  # type: ignore[arg-type]
-        speed = abs(target[n] - start[n]) / elapsed
-        assert speed == pytest.approx(axis.max_speed_deg_s, rel=0.05), axis.number
-
-
 async def test_linear_move_keeps_a_straight_tcp_path(empty_engine: SimEngine) -> None:
     arm = empty_engine.arm
-    await _move_arm(empty_engine, arm.move_abs_joints((0.0, 0.0, 0.0, 0.0, 90.0, 0.0)))
+    await _move_arm(empty_engine, arm.move_abs_joints((0.0, 0.0, 0.0, 0.0, 90.0, 0.0), V500))
     start, quat, config = arm.tcp_pose()
     goal = (start[0] - 100.0, start[1] + 150.0, start[2] - 200.0)
     deviations: list[float] = []
@@ -131,7 +110,7 @@ async def test_linear_move_keeps_a_straight_tcp_path(empty_engine: SimEngine) ->
         deviations.append(float(np.linalg.norm(x - (a + s * (b - a)))))
 
     empty_engine.after_step.append(sample)
-    await _move_arm(empty_engine, arm.move_linear(goal, quat, config))
+    await _move_arm(empty_engine, arm.move_linear(goal, quat, config, V500))
     empty_engine.after_step.remove(sample)
     assert np.allclose(arm.tcp_pose()[0], goal, atol=0.01)
     assert max(deviations) < 0.1
@@ -141,9 +120,9 @@ async def test_unreachable_target_moves_nothing(empty_engine: SimEngine) -> None
     arm = empty_engine.arm
     before = arm.joints()
     with pytest.raises(TargetError):
-        await arm.move_abs_joints((0.0, 0.0, 100.0, 0.0, 0.0, 0.0))
+        await arm.move_abs_joints((0.0, 0.0, 100.0, 0.0, 0.0, 0.0), V500)
     with pytest.raises(TargetError):
-        await arm.move_linear((2000.0, 0.0, 500.0), quat_from_matrix(np.eye(3)), (0, 0, 0, 0))
+        await arm.move_linear((2000.0, 0.0, 500.0), quat_from_matrix(np.eye(3)), (0, 0, 0, 0), V500)
     assert arm.joints() == before
     assert not arm.moving
 

@@ -170,8 +170,9 @@ async def test_dead_pads_read_no_contact_for_one_grasp(plain_engine: SimEngine) 
         e.gripper.command(axis, e.gripper.position(axis), False)
     await e.run_for(0.1)
     assert e.gripper.tactile_fault.fired == 1 and not e.gripper.tactile_fault.dead
-    # The dropped shaft rolls a little: grasped again once it lies still.
-    assert await _step_until(e, lambda: _at_rest(e, "shaft"), 3.0)
+    # The dropped shaft rolls a little (on its base's rim, about 5 s here): grasped again
+    # once it lies still.
+    assert await _step_until(e, lambda: _at_rest(e, "shaft"), 8.0)
     await grasp_shaft(e)
     assert await _step_until(e, lambda: _tactile(e) == [0, 0, 0], 12.0)
 

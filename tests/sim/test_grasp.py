@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from drivers.rapid.irb140 import quat_from_matrix
+from drivers.rapid.speeddata import V500
 from sim.assembly_geometry import guide_lateral_tolerance
 from sim.engine import SimEngine
 from sim.truth import GroundTruth
@@ -17,7 +18,7 @@ FULL = 14500.0
 
 async def _arm_to(engine: SimEngine, position: np.ndarray, rotation: np.ndarray) -> None:
     task = asyncio.ensure_future(
-        engine.arm.move_linear(tuple(position), quat_from_matrix(rotation), (0, 0, 0, 0))
+        engine.arm.move_linear(tuple(position), quat_from_matrix(rotation), (0, 0, 0, 0), V500)
     )
     while not task.done():
         await engine.run_for(0.05)

@@ -18,6 +18,7 @@ import pytest
 from simcell_helpers import frame, grasp_flange, shifted, tool_down
 
 from drivers.rapid.irb140 import quat_from_matrix
+from drivers.rapid.speeddata import V500
 from sim import assembly_geometry as ag
 from sim.engine import SimEngine
 from sim.truth import GroundTruth
@@ -34,7 +35,7 @@ OPEN_COUNTS = 11450
 async def _arm_to(engine: SimEngine, flange: M) -> None:
     x, y, z = (float(v) for v in flange[:3, 3])
     task = asyncio.ensure_future(
-        engine.arm.move_linear((x, y, z), quat_from_matrix(flange[:3, :3]), (0, 0, 0, 0))
+        engine.arm.move_linear((x, y, z), quat_from_matrix(flange[:3, :3]), (0, 0, 0, 0), V500)
     )
     while not task.done():
         await engine.run_for(0.02)

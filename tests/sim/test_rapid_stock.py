@@ -13,9 +13,10 @@ from drivers.rapid.client import MotionOutcomeUnknown, RapidClient
 from drivers.rapid.commands import MoveAbsJ, MoveL, MoveLJoints, Query
 from drivers.rapid.protocol import ServerProgram, cartesian_message, reply_strings
 from drivers.rapid.settings import RapidSettings
+from drivers.rapid.speeddata import V500, V1000, SpeedData
 from sim.arm_plant import KinematicArm
 from sim.rapid_server import RapidServer, RapidServerSettings
-from sim.rapid_stock import V500, V1000, LinearMove, StockProgram, Undefined
+from sim.rapid_stock import LinearMove, StockProgram, Undefined
 
 POS1 = (0.0, 0.0, 0.0, 0.0, 90.0, 0.0)
 A = (10.0, 20.0, -30.0, 40.0, 50.0, 60.0)
@@ -214,11 +215,15 @@ class TurnsAxis6Round(KinematicArm):
     """Ends a MoveL with axis 6 a full turn further than the path's solution."""
 
     async def move_linear(
-        self, position_mm: irb140.Vec3, quaternion: irb140.Quat, config: irb140.Config
+        self,
+        position_mm: irb140.Vec3,
+        quaternion: irb140.Quat,
+        config: irb140.Config,
+        speed: SpeedData,
     ) -> None:
-        await super().move_linear(position_mm, quaternion, config)
+        await super().move_linear(position_mm, quaternion, config, speed)
         j = self.joints()
-        await self.move_abs_joints((j[0], j[1], j[2], j[3], j[4], j[5] + 360.0))
+        await self.move_abs_joints((j[0], j[1], j[2], j[3], j[4], j[5] + 360.0), speed)
 
 
 async def test_a_move_ending_in_another_configuration_stops_the_program() -> None:

@@ -14,6 +14,7 @@ from drivers.rapid.client import MotionStopped
 from drivers.rapid.commands import InvalidTarget
 from drivers.rapid.irb140 import Config, Joints, Quat, Vec3
 from drivers.rapid.settings import ArmSettings, RapidSettings
+from drivers.rapid.speeddata import SpeedData
 from sim.arm_plant import KinematicArm, TargetError
 from sim.rapid_server import RapidServer, RapidServerSettings
 
@@ -23,10 +24,12 @@ HOME = (0.0, 0.0, 0.0, 0.0, 90.0, 0.0)
 class WallInTheWay(KinematicArm):
     """Refuses linear moves below z = 300 mm, as a plant with an obstacle would."""
 
-    async def move_linear(self, position_mm: Vec3, quaternion: Quat, config: Config) -> None:
+    async def move_linear(
+        self, position_mm: Vec3, quaternion: Quat, config: Config, speed: SpeedData
+    ) -> None:
         if position_mm[2] < 300.0:
             raise TargetError("collision with the table")
-        await super().move_linear(position_mm, quaternion, config)
+        await super().move_linear(position_mm, quaternion, config, speed)
 
 
 @pytest.fixture

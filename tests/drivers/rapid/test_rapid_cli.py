@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 from cell.cli import app
 from drivers.rapid import irb140
 from drivers.rapid.protocol import ServerProgram, cartesian_message
+from drivers.rapid.speeddata import SpeedData
 from sim.arm_plant import KinematicArm
 from sim.rapid_server import RapidServer, RapidServerSettings
 
@@ -127,8 +128,8 @@ def test_stock_refuses_an_unvalidated_message_over_80_characters(
 class ShortOfTheTarget(KinematicArm):
     """Ends every joint move 0.01 deg short on axis 1: 0.09 mm off at POS1's reach."""
 
-    async def move_abs_joints(self, joints: irb140.Joints) -> None:
-        await super().move_abs_joints((joints[0] - 0.01, *joints[1:]))  # type: ignore[arg-type]
+    async def move_abs_joints(self, joints: irb140.Joints, speed: SpeedData) -> None:
+        await super().move_abs_joints((joints[0] - 0.01, *joints[1:]), speed)  # type: ignore[arg-type]
 
 
 def test_stock_exits_3_on_a_reply_that_is_not_the_target() -> None:

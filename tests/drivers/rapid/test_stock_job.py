@@ -22,9 +22,9 @@ from drivers.rapid import irb140
 from drivers.rapid.compact import STOCK_MESSAGE_MAX
 from drivers.rapid.protocol import ServerProgram, cartesian_message
 from drivers.rapid.settings import ArmSettings, RapidSettings
+from drivers.rapid.speeddata import V500, V1000
 from sim.arm_plant import KinematicArm
 from sim.rapid_server import RapidServer, RapidServerSettings
-from sim.rapid_stock import V500, V1000
 
 HOME = (0.0, 0.0, 0.0, 0.0, 30.0, 0.0)
 POS1 = (0.0, 0.0, 0.0, 0.0, 90.0, 0.0)

@@ -12,9 +12,9 @@ import pytest
 
 from drivers.rapid import irb140
 from drivers.rapid.protocol import ServerProgram, reply_strings
+from drivers.rapid.speeddata import V500, V1000
 from sim.arm_plant import KinematicArm
 from sim.rapid_server import RapidServer, RapidServerSettings
-from sim.rapid_stock import V500, V1000
 
 SOURCE = Path(__file__).with_name("thesis_client.c")
 CC = shutil.which("cc")

@@ -11,6 +11,7 @@ import numpy as np
 import numpy.typing as npt
 import pytest
 
+from drivers.rapid.speeddata import V500
 from sim.camera import SimCamera, camera_intrinsics
 from sim.cosim.camera_device import CameraDevice
 from sim.cosim.scene import SceneState, capture
@@ -38,7 +39,7 @@ class _World:
 
 @pytest.fixture
 async def link(plain_engine: SimEngine) -> _World:
-    move = asyncio.ensure_future(plain_engine.arm.move_abs_joints(POS1))
+    move = asyncio.ensure_future(plain_engine.arm.move_abs_joints(POS1, V500))
     while not move.done():
         await plain_engine.run_for(0.1)
     await move

@@ -93,7 +93,13 @@ def test_the_frames_before_a_bad_one_are_served_first() -> None:
 
 
 def test_a_message_over_the_limit_is_refused_by_its_sender() -> None:
-    message = MoveLinear(id=1, position=(1.0, 2.0, 3.0), quaternion=(1, 0, 0, 0), config=(0,) * 4)
+    message = MoveLinear(
+        id=1,
+        position=(1.0, 2.0, 3.0),
+        quaternion=(1, 0, 0, 0),
+        config=(0,) * 4,
+        speed=("v500", 500.0, 500.0),
+    )
     with pytest.raises(ProtocolError, match="exceeds the frame limit of 10 bytes"):
         encode(message, 10)
 

@@ -10,6 +10,7 @@ from cosim_kit import COSIM, address
 from simcell_helpers import make_engine
 
 from drivers.rapid import irb140
+from drivers.rapid.speeddata import V500
 from sim.arm_plant import TargetError
 from sim.cosim.arm_link import RemoteArm
 from sim.cosim.connection import WorldLink, WorldRefused
@@ -53,8 +54,8 @@ async def test_a_move_l_over_the_bus_ends_with_the_in_process_joints(
     position, quaternion, config = arm.tcp_pose()
     target = (position[0] + 60.0, position[1] - 40.0, position[2] - 80.0)
     async with asyncio.timeout(120):
-        await arm.move_linear(target, quaternion, config)
-        await reference.arm.move_linear(target, quaternion, config)
+        await arm.move_linear(target, quaternion, config, V500)
+        await reference.arm.move_linear(target, quaternion, config, V500)
     assert arm.joints() != irb140.as_joints(running_world.engine.layout.home_joints_deg)
     assert arm.joints() == running_world.engine.arm.joints() == reference.arm.joints()
     assert arm.tcp_pose() == reference.arm.tcp_pose()
@@ -62,7 +63,7 @@ async def test_a_move_l_over_the_bus_ends_with_the_in_process_joints(
 
     home = irb140.as_joints(running_world.engine.layout.home_joints_deg)
     async with asyncio.timeout(120):
-        await arm.move_abs_joints(home)
+        await arm.move_abs_joints(home, V500)
     assert arm.joints() == running_world.engine.arm.joints() == home
 
 
@@ -73,11 +74,11 @@ async def test_an_unreachable_target_raises_target_error_and_nothing_moves(
     before = arm.joints()
     _, quaternion, config = arm.tcp_pose()
     with pytest.raises(TargetError, match="leaves the workspace"):
-        await arm.move_linear((2500.0, 0.0, 400.0), quaternion, config)
+        await arm.move_linear((2500.0, 0.0, 400.0), quaternion, config, V500)
     with pytest.raises(TargetError, match="axis 2"):
-        await arm.move_abs_joints((0.0, 170.0, 0.0, 0.0, 0.0, 0.0))
+        await arm.move_abs_joints((0.0, 170.0, 0.0, 0.0, 0.0, 0.0), V500)
     with pytest.raises(TargetError, match="not all finite"):
-        await arm.move_abs_joints((0.0, float("nan"), 0.0, 0.0, 0.0, 0.0))
+        await arm.move_abs_joints((0.0, float("nan"), 0.0, 0.0, 0.0, 0.0), V500)
     assert arm.joints() == before == running_world.engine.arm.joints()
     assert not running_world.engine.arm.moving
 
@@ -90,7 +91,7 @@ async def test_a_stop_ends_the_motion_where_the_world_arm_stopped(
     start = arm.joints()
     target = (start[0] - 150.0 if start[0] > 0 else start[0] + 150.0, *start[1:])
     low, high = sorted((start[0], target[0]))
-    move = asyncio.create_task(arm.move_abs_joints(target))  # type: ignore[arg-type]
+    move = asyncio.create_task(arm.move_abs_joints(target, V500))  # type: ignore[arg-type]
     async with asyncio.timeout(60):
         await pushed.wait()  # under way: the world pushed where the arm is
         assert low < arm.joints()[0] < high

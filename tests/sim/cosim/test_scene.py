@@ -14,6 +14,7 @@ import pybullet as p
 import pytest
 
 from cell.vision.geometry import look_at
+from drivers.rapid.speeddata import V500
 from sim.camera import SimCamera, camera_intrinsics
 from sim.cosim.scene import (
     PartState,
@@ -79,7 +80,7 @@ async def test_the_mirror_renders_the_worlds_frames(
     e = plain_engine
     first = _mirrored(e, mirror)
     # The arm to POS1 while the fingers open and turn and the fixture's jaws open and turn.
-    move = asyncio.ensure_future(e.arm.move_abs_joints(POS1))
+    move = asyncio.ensure_future(e.arm.move_abs_joints(POS1, V500))
     e.gripper.command("A", 4000, True)
     e.gripper.command("D", 6000, True)
     e.fixture.command("A", 20000, True)
