@@ -134,6 +134,15 @@ class MotionSettings(StrictModel):
     transfer_clearance_mm: float = Field(
         default=40.0, gt=0, description="Least gap between a carried part and what it passes."
     )
+    carry_step_mm: float = Field(
+        default=10.0,
+        gt=0,
+        description="The carry over the approach tries heights this far apart, from the "
+        "transfer height down, for one the arm reaches in front with the part clear.",
+    )
+    carry_samples: int = Field(
+        default=33, ge=2, description="Poses checked along a carry's joint path."
+    )
     remove_grip_from_bottom_mm: float = Field(
         default=85.0,
         gt=0,

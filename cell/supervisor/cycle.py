@@ -118,10 +118,17 @@ class OperationCycle:
     # motion primitives
 
     def _ik(self, pose: Pose) -> tuple[float, ...]:
-        seed = self.ctx.devices.arm_joints or self.ctx.layout.home_joints_deg
+        """The joint target for a pose: in front of axis 1 if the arm reaches it so
+        (`Motions.nearest_in_front`), else the solution nearest the current joints (a
+        rise with the tool level above the fixture, the hand empty, is reached only over
+        the arm's back)."""
+        seed = tuple(self.ctx.devices.arm_joints or self.ctx.layout.home_joints_deg)
         try:
+            found = self.ctx.motions.nearest_in_front(pose, seed)
+            if found:
+                return found[0]
             return tuple(irb140.inverse(pose.position_mm, pose.quaternion, seed=seed))
-        except irb140.UnreachableError as exc:
+        except ValueError as exc:
             raise HoldRequired(
                 "unreachable",
                 f"the arm cannot reach {pose.position_mm}: {exc}; move the part, then resume",
@@ -1126,9 +1133,11 @@ class OperationCycle:
             pick = await self._pick(op, part)
             targets = self._targets(op, pick)
             safe_z = self.ctx.layout.safe_height_mm
-            lift = self.ctx.motions.at_least(pick.lift, safe_z)
+            lift = self.ctx.motions.lifted_clear(
+                pick.held, self.ctx.motions.at_least(pick.lift, safe_z)
+            )
             await self.move_step("lift", lift, op, safe=False, fallback_joint_move=True)
-            await self.move_step("midpoint", targets.approach, op, linear=False, safe=False)
+            await self.carry(op, pick.held, targets.approach)
             await self.move_step("place", targets.place, op, safe=False)
             await self._release(op)
             fix = op.kind in (OperationKind.FIX, OperationKind.REFIX)
@@ -1153,6 +1162,27 @@ class OperationCycle:
         else:
             log.info("operation_resumed_after_place", operation=op.id)
         await self.verify(op)
+
+    async def carry(self, op: Operation, held: Held, approach: Pose) -> None:
+        """Over the approach with a joint move that keeps the part clear of the fixture
+        ("midpoint"), then straight down to it ("descend") if the carry ends above it."""
+        start = self.ctx.devices.arm_joints
+        carry = None if start is None else self.ctx.motions.carry(held, start, approach)
+        if carry is None:
+            raise HoldRequired(
+                "unreachable",
+                f"no joint move carries the {held.part.name} over {approach.position_mm} "
+                "clear of the fixture; move the part, then resume",
+                ("retry",),
+            )
+        joints, over = carry
+
+        async def go() -> dict[str, Any]:
+            return {"reached": pose_dict(await self._joints(joints))}
+
+        await self._step("midpoint", go, op, {"target": pose_dict(over), "linear": False}, False)
+        if over.position_mm != approach.position_mm:
+            await self.move_step("descend", approach, op, safe=False)
 
     def _fingers_in_jaws(self, place: Pose) -> bool:
         """Whether the fingers, at the place pose, reach down into the jaws' height: their

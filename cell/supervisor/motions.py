@@ -23,13 +23,15 @@ from cell.grasp.model import LocatedPart, Orientation
 from cell.grasp.poses import tool_down_quaternion
 from cell.settings import MotionSettings
 from drivers.devices.interfaces import Pose
-from drivers.rapid import irb140
+from drivers.rapid import irb140, profile
 from drivers.rapid.irb140 import matrix_from_quat, quat_from_matrix
 from plans.layout import CellLayout
 from plans.model import Part
 
 F64 = npt.NDArray[np.float64]
 EZ = np.array([0.0, 0.0, 1.0])
+_BEHIND_AXIS_1 = 4
+"""The cfx bit of a configuration with the wrist centre behind axis 1."""
 
 
 @dataclass(frozen=True)
@@ -81,20 +83,6 @@ def rotation_about(axis: F64, angle_rad: float) -> F64:
     k = axis / np.linalg.norm(axis)
     kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
     result: F64 = np.eye(3) + math.sin(angle_rad) * kx + (1 - math.cos(angle_rad)) * (kx @ kx)
-    return result
-
-
-def slerp(q0: F64, q1: F64, f: float) -> F64:
-    """Quaternion interpolation as the controller's MoveL does it (shortest arc)."""
-    dot = float(q0 @ q1)
-    if dot < 0.0:
-        q1, dot = -q1, -dot
-    if dot > 0.9995:
-        q = q0 + (q1 - q0) * f
-    else:
-        theta = math.acos(dot)
-        q = (math.sin((1 - f) * theta) * q0 + math.sin(f * theta) * q1) / math.sin(theta)
-    result: F64 = q / np.linalg.norm(q)
     return result
 
 
@@ -327,32 +315,96 @@ class Motions:
     def straight_path(self, start: tuple[float, ...], target: Pose) -> tuple[float, ...] | None:
         """The joints a straight (MoveL) path from `start` to `target` ends in, or None when the
         path leaves the workspace or crosses a singularity/configuration change on the way."""
-        begin = irb140.forward(start)
-        p0 = np.array(begin.position_mm)
-        p1 = np.array(target.position_mm)
-        q0 = np.array(begin.quaternion)
-        q1 = np.array(irb140.canonical_quat(target.quaternion))
-        length = float(np.linalg.norm(p1 - p0))
-        turn = irb140.quat_angle_deg(begin.quaternion, target.quaternion)
-        steps = max(1, math.ceil(max(length / self.s.path_step_mm, turn / self.s.path_step_deg)))
-        previous = np.array(start, dtype=float)
-        for k in range(1, steps + 1):
-            f = k / steps
-            q = slerp(q0, q1, f)
-            point = p0 + (p1 - p0) * f
-            try:
-                solution = irb140.inverse(
-                    tuple(float(v) for v in point),
-                    tuple(float(v) for v in q),
-                    seed=tuple(float(v) for v in previous),
-                )
-            except irb140.UnreachableError:
-                return None
-            joints = np.array(solution, dtype=float)
-            if float(np.max(np.abs(joints - previous))) > self.s.max_joint_step_deg:
-                return None
-            previous = joints
-        return tuple(float(v) for v in previous)
+        try:
+            path = profile.straight_path(
+                start,
+                target.position_mm,
+                target.quaternion,
+                step_mm=self.s.path_step_mm,
+                step_deg=self.s.path_step_deg,
+                max_joint_step_deg=self.s.max_joint_step_deg,
+            )
+        except ValueError:
+            return None
+        return tuple(float(v) for v in path.waypoints[-1])
+
+    def lowest_point(self, held: Held, flange: Pose) -> F64:
+        """The held part's lowest point (mm, base frame) with the flange at this pose: on the
+        lower rim of one of its ends, at its widest radius."""
+        part = frame_of(flange).compose(held.in_flange)
+        axis = part.rotation[:, 2]
+        dims = held.part.dimensions
+        radius = max(dims.get("diameter", 0.0), dims.get("base_diameter", 0.0)) / 2
+        down = -EZ - axis * float(-EZ @ axis)
+        norm = float(np.linalg.norm(down))
+        rim = down / norm * radius if norm > 1e-9 else np.zeros(3)
+        ends = (part.origin, part.origin + axis * part_height(held.part, ""))
+        result: F64 = min(ends, key=lambda end: float(end[2])) + rim
+        return result
+
+    def over_fixture(self, point: F64) -> bool:
+        """Whether a point is above the fixture's housing (its footprint widened by the
+        transfer clearance)."""
+        margin = self.s.transfer_clearance_mm
+        hx, hy = (v / 2 + margin for v in self.layout.fixture.size_mm[:2])
+        dx, dy = (float(v) for v in point[:2] - self.fixture_xy)
+        return abs(dx) <= hx and abs(dy) <= hy
+
+    def carry_gap(self, held: Held, start: tuple[float, ...], end: tuple[float, ...]) -> float:
+        """The least height (mm) of the held part above the fixture's top along the joint move
+        from start to end (MoveAbsJ: a straight line in joint space), where it is over it."""
+        a, b = np.array(start, dtype=float), np.array(end, dtype=float)
+        gap = math.inf
+        for f in np.linspace(0.0, 1.0, self.s.carry_samples):
+            pose = irb140.forward((a + (b - a) * f).tolist())
+            flange = Pose(pose.position_mm, pose.quaternion)
+            lowest = self.lowest_point(held, flange)
+            if self.over_fixture(lowest):
+                gap = min(gap, float(lowest[2]) - self.fixture_top_z)
+        return gap
+
+    def nearest_in_front(self, pose: Pose, seed: tuple[float, ...]) -> list[tuple[float, ...]]:
+        """The joint solutions for this flange pose with the wrist centre in front of axis 1
+        (where every place of the cell is), nearest the seed first: never the arm reaching
+        over backwards, which swings whatever it holds over the robot."""
+        found = irb140.inverse_all(pose.position_mm, pose.quaternion, seed[3])
+        front = [c for c in found if not irb140.configuration(c)[3] & _BEHIND_AXIS_1]
+        return sorted(front, key=lambda c: irb140.joint_distance(seed, c))
+
+    def lifted_clear(self, held: Held, lift: Pose) -> Pose:
+        """The lift raised until the held part's lowest point is `transfer_clearance_mm` over
+        the fixture's top: carried from there it cannot sweep through the housing."""
+        need = self.fixture_top_z + self.s.transfer_clearance_mm
+        rise = max(0.0, need - float(self.lowest_point(held, lift)[2]))
+        x, y, z = lift.position_mm
+        # Rounded up, as the poses are sent (to the micrometre): never short of the gap.
+        return Pose((x, y, math.ceil((z + rise) * 1000.0) / 1000.0), lift.quaternion, lift.config)
+
+    def carry(
+        self, held: Held, start: tuple[float, ...], approach: Pose
+    ) -> tuple[tuple[float, ...], Pose] | None:
+        """The joint move (MoveAbsJ) that carries the part from `start` over the approach,
+        to be followed by a straight move down to it: the approach raised as high as the
+        transfer height allows, in the solution nearest the start whose joint path keeps the
+        part `transfer_clearance_mm` over the fixture. In front of axis 1
+        (`nearest_in_front`) whenever that reaches it; only an approach the arm reaches
+        over its back alone (a tool held level, high) is carried to so. None if none."""
+        x, y, z = approach.position_mm
+        step = self.s.carry_step_mm
+        top = max(z, self.layout.safe_height_mm)
+        heights = [top - k * step for k in range(int((top - z) // step) + 1)]
+        poses = [Pose((x, y, round(h, 3)), approach.quaternion) for h in [*heights, z]]
+
+        def behind(pose: Pose) -> list[tuple[float, ...]]:
+            found = irb140.inverse_all(pose.position_mm, pose.quaternion, start[3])
+            return sorted(found, key=lambda c: irb140.joint_distance(start, c))
+
+        for solve in (lambda pose: self.nearest_in_front(pose, start), behind):
+            for pose in poses:
+                for joints in solve(pose):
+                    if self.carry_gap(held, start, joints) >= self.s.transfer_clearance_mm - 1e-6:
+                        return joints, pose
+        return None
 
     def retract_options(self, place: Pose) -> list[Pose]:
         """Ways out after a release, best first: back along the tool, straight up, both short."""

@@ -116,14 +116,15 @@ async def test_small_gear_step_up_switches_to_the_alternative(tmp_path: Path) ->
         # The re-fix turns the subassembly over by a regrasp on the table: by its base out
         # of the fixture, laid down lying at the output place, looked at (the fake camera
         # sees nothing there: the regrasp goes where it was laid), taken again by the body
-        # (the fake gripper closes on it only where it was laid), fixed base down.
+        # (the fake gripper closes on it only where it was laid), fixed base down: carried
+        # over the fixture as high as the arm reaches, then straight down to the approach.
         refix = [s.name for s in repo.list_steps(job_id) if s.operation == "refix_subassembly"]
         assert refix == [
             *("pregrasp", "preshape", "approach", "grasp", "fixture_release", "lift"),
             *("lay_down_carry", "lay_down_approach", "lay_down", "lay_down_release"),
             *("lay_down_retract", "lay_down_clear", "locate_laid", "regrasp_above"),
-            *("pregrasp", "preshape", "approach", "grasp", "lift", "midpoint", "place"),
-            *("release", "fixture_fix", "open", "retract", "clear", "verify"),
+            *("pregrasp", "preshape", "approach", "grasp", "lift", "midpoint", "descend"),
+            *("place", "release", "fixture_fix", "open", "retract", "clear", "verify"),
         ]
         assert world.laid is None
         assert world.output == ["assembly"]
