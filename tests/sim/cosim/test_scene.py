@@ -15,6 +15,7 @@ import pytest
 
 from cell.vision.geometry import look_at
 from drivers.galil.io_map import GRIPPER
+from drivers.rapid.speeddata import V500
 from sim.camera import SimCamera, camera_intrinsics
 from sim.cosim.scene import (
     PartState,
@@ -80,7 +81,7 @@ async def test_the_mirror_renders_the_worlds_frames(
     e = plain_engine
     first = _mirrored(e, mirror)
     # The arm to POS1 while the fingers open and turn and the fixture's jaws open and turn.
-    move = asyncio.ensure_future(e.arm.move_abs_joints(POS1))
+    move = asyncio.ensure_future(e.arm.move_abs_joints(POS1, V500))
     # Finger A 40 mm closed (it counts down from its forward switch), D at 60 deg.
     a, d = GRIPPER.axis("A"), GRIPPER.axis("D")
     e.gripper.command("A", a.away_sign * 40.0 * a.counts_per_unit, True)
