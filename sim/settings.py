@@ -95,11 +95,11 @@ class GripperPlantSettings(StrictModel):
 
 class FixturePlantSettings(StrictModel):
     jaw_force_n: float = Field(
-        2500.0,
+        625.0,
         gt=0,
-        description="max force per jaw: the data sheet's grasping force (each jaw's limit; the "
-        "servo reaches it only at 5 mm of error, and the clamp is a constraint once both jaws "
-        "of a pair bear)",
+        description="max force per jaw: the data sheet's 2500 N grasping force shared by the four "
+        "jaws (read as the total, the harder of its two readings; the servo reaches it only at "
+        "5 mm of error, and the clamp is a constraint once both jaws of a pair bear)",
     )
     clamp_threshold_n: float = Field(
         5.0, gt=0, description="jaw normal force that counts as clamping"
@@ -125,9 +125,12 @@ class FixturePlantSettings(StrictModel):
     servo_stiffness_n_per_mm: float = Field(
         500.0, gt=0, description="jaw force per mm of position error, up to clamp_max_force_n"
     )
-    rotation_torque_nm: float = Field(7.5, gt=0, description="axis D max torque (data sheet)")
+    rotation_torque_nm: float = Field(7.5, gt=0, description="axis B max torque (data sheet)")
     clamp_max_force_n: float = Field(
-        3000.0, gt=0, description="largest jaw force (the data sheet's 2500 N, with margin)"
+        1500.0,
+        gt=0,
+        description="the most the clamp holds a part against a load: friction (part_friction) "
+        "times the jaws' total 2500 N",
     )
     jaw_contact_stiffness_n_per_m: float = Field(
         1e6,
