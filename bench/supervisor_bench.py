@@ -689,6 +689,12 @@ def main() -> None:
         return
     quiet = asyncio.run(run(args.seed, loaded=False, console=console))
     loaded = asyncio.run(run(args.seed, True, console, window=args.window, ticks=args.ticks))
+    # bench/ is run as a script, so the repository root (for bench.results) is not on the path.
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    from bench.results import write_results
+
+    path = write_results("supervisor_bench", {"quiet": quiet, "loaded": loaded}, targets=TARGETS)
+    console.print(f"figures written to {path}")
     if args.json:
         sys.stdout.write(json.dumps({"quiet": quiet, "loaded": loaded, "targets": TARGETS}) + "\n")
     else:
