@@ -8,6 +8,7 @@ import sys
 
 from cosim_kit import world_settings
 
+from drivers.galil.io_map import GRIPPER
 from sim.cosim.world_server import WorldServer
 from sim.scenario import builtin_scenario
 
@@ -46,8 +47,9 @@ async def test_a_gripper_process_serves_the_dmc_protocol_and_exits_when_the_worl
             reply += await asyncio.wait_for(reader.readuntil(b":"), 60)
         encoder = float(reply.rstrip(b":").rsplit(b":", 1)[-1])
         # The finger arrived (its servo holds within 0.05 mm), in the world, through the bus.
-        assert abs(encoder - 300) < 5
-        assert abs(world.engine.gripper.position("A") - at_power_up - 300) < 5
+        holds = 0.05 * GRIPPER.axis("A").counts_per_unit
+        assert abs(encoder - 300) < holds
+        assert abs(world.engine.gripper.position("A") - at_power_up - 300) < holds
         writer.close()
         await world.close()
         assert await asyncio.wait_for(proc.wait(), 60) == 1
