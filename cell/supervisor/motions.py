@@ -364,13 +364,17 @@ class Motions:
                 gap = min(gap, float(lowest[2]) - self.fixture_top_z)
         return gap
 
-    def nearest_in_front(self, pose: Pose, seed: tuple[float, ...]) -> list[tuple[float, ...]]:
+    def nearest_in_front(
+        self, pose: Pose, seed: tuple[float, ...], *, front_only: bool = True
+    ) -> list[tuple[float, ...]]:
         """The joint solutions for this flange pose with the wrist centre in front of axis 1
         (where every place of the cell is), nearest the seed first: never the arm reaching
-        over backwards, which swings whatever it holds over the robot."""
+        over backwards, which swings whatever it holds over the robot. `front_only=False`
+        keeps the solutions behind axis 1 too."""
         found = irb140.inverse_all(pose.position_mm, pose.quaternion, seed[3])
-        front = [c for c in found if not irb140.configuration(c)[3] & _BEHIND_AXIS_1]
-        return sorted(front, key=lambda c: irb140.joint_distance(seed, c))
+        if front_only:
+            found = [c for c in found if not irb140.configuration(c)[3] & _BEHIND_AXIS_1]
+        return sorted(found, key=lambda c: irb140.joint_distance(seed, c))
 
     def lifted_clear(self, held: Held, lift: Pose) -> Pose:
         """The lift raised until the held part's lowest point is `transfer_clearance_mm` over
@@ -396,13 +400,9 @@ class Motions:
         heights = [top - k * step for k in range(int((top - z) // step) + 1)]
         poses = [Pose((x, y, round(h, 3)), approach.quaternion) for h in [*heights, z]]
 
-        def behind(pose: Pose) -> list[tuple[float, ...]]:
-            found = irb140.inverse_all(pose.position_mm, pose.quaternion, start[3])
-            return sorted(found, key=lambda c: irb140.joint_distance(start, c))
-
-        for solve in (lambda pose: self.nearest_in_front(pose, start), behind):
+        for front_only in (True, False):
             for pose in poses:
-                for joints in solve(pose):
+                for joints in self.nearest_in_front(pose, start, front_only=front_only):
                     if self.carry_gap(held, start, joints) >= self.s.transfer_clearance_mm - 1e-6:
                         return joints, pose
         return None

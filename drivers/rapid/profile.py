@@ -16,8 +16,9 @@ so s(t) is a trapezoid (a triangle when the move is too short to reach cruise). 
 path: a trapezoid in path speed at the speed data and the TCP acceleration, slowed wherever
 an axis would exceed its limits (forward-backward integration of s'^2 over the nodes).
 `brake` plans the stop of a motion in progress along its own path with the same
-decelerations. Pure functions of their inputs: the emulator, the benchmark's cycle bound
-and the sequence planner's travel costs use the same ones.
+decelerations. Pure functions of their inputs: the emulator and the benchmark's cycle bound
+use the same ones (the sequence planner's travel costs, plans/travel.py, are still
+ramp-free).
 """
 
 from __future__ import annotations
